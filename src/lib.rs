@@ -16,9 +16,11 @@
 //! * [`solver`]: Newton-Raphson / Broyden solver for the cycle balance.
 //! * [`tbcc`]: the combined engine: mode transition.
 //! * [`models`]: the exported models.
+//! * [`error`]: the one range error every relation returns outside its valid range.
 
 pub mod atmosphere;
 pub mod cycle;
+pub mod error;
 pub mod fmi;
 pub mod gas;
 pub mod inlet;
