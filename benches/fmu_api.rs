@@ -6,9 +6,6 @@
 //!
 //! `cargo bench --bench fmu_api`
 
-#[path = "../tests/common/mod.rs"]
-mod common;
-
 use fmi_importer::{FmuState, Instance, OK, WARNING};
 use std::time::Instant;
 
@@ -57,8 +54,8 @@ fn apply(instance: &Instance, inputs: &[(&str, f64)]) {
 }
 
 fn main() {
-    let fmu = common::load("TbccEngine");
-    let path = common::fmu_dir().join("TbccEngine.fmu");
+    let fmu = fmi_importer::packed::load("TbccEngine");
+    let path = fmi_importer::packed::fmu_dir().join("TbccEngine.fmu");
     let size = std::fs::metadata(&path).map(|m| m.len()).unwrap_or(0);
     println!("TbccEngine.fmu: {:.1} KiB", size as f64 / 1024.0);
     let outputs: Vec<u32> = fmu

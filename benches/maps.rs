@@ -14,8 +14,9 @@ const PASSES: usize = 200;
 const REPEATS: usize = 21;
 
 fn map_file(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join(format!("fmu/tbcc_engine/resources/maps/{name}.json"))
+    tbcc::resources::repository()
+        .join(tbcc::resources::MAPS)
+        .join(format!("{name}.json"))
 }
 
 /// Deterministic points spread over ((x0, x1), (y0, y1)) (a linear congruential sequence).

@@ -7,7 +7,8 @@
 use std::hint::black_box;
 use std::time::Instant;
 
-use tbcc::turbofan::definition::{resources_dir, FlightCondition};
+use tbcc::resources;
+use tbcc::turbofan::definition::FlightCondition;
 use tbcc::turbofan::{EngineDefinition, OperatingPoint, PowerSetting, Turbofan};
 
 const REPEATS: usize = 21;
@@ -28,9 +29,10 @@ fn median_us(label: &str, repeats: usize, mut run: impl FnMut() -> usize) {
 }
 
 fn main() {
-    let definition =
-        EngineDefinition::from_json_path(resources_dir().join("engines/pycycle_mixedflow.json"))
-            .expect("definition");
+    let definition = EngineDefinition::from_json_path(
+        resources::repository().join("engines/pycycle_mixedflow.json"),
+    )
+    .expect("definition");
     let engine = Turbofan::design(definition).expect("design");
     let od = OperatingPoint {
         tt4_k: 3100.0 * 5.0 / 9.0,

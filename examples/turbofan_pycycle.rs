@@ -7,7 +7,8 @@
 //! of Tt4 away) and writes the times and the OD figures there, for
 //! `scripts/pycycle_side_by_side.py`.
 
-use tbcc::turbofan::definition::{resources_dir, MapInterpolation};
+use tbcc::resources;
+use tbcc::turbofan::definition::MapInterpolation;
 use tbcc::turbofan::validation::{deltas, table};
 use tbcc::turbofan::{EngineDefinition, Turbofan, TurbofanError};
 
@@ -46,7 +47,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         MapInterpolation::Multilinear,
     ] {
         let mut definition = EngineDefinition::from_json_path(
-            resources_dir().join("engines/pycycle_mixedflow.json"),
+            resources::repository().join("engines/pycycle_mixedflow.json"),
         )?;
         definition.map_interpolation = interpolation;
         let engine = Turbofan::design(definition)?;

@@ -1,6 +1,6 @@
 //! The design point of NASA pyCycle's published mixed-flow afterburning turbofan
 //! example (om-pycycle 4.4.0, `mixedflow_turbofan`, DESIGN point at 35 000 ft, M 0.8;
-//! values from /work/shared/reference/pycycle-mixedflow-turbofan.json), element by
+//! values from ../shared/reference/pycycle-mixedflow-turbofan.json), element by
 //! element with this crate's thermally perfect gas and frozen lean Jet-A products.
 //!
 //! pyCycle uses CEA chemical-equilibrium thermodynamics (janaf data) and its own

@@ -1,7 +1,7 @@
 //! Memory over 10^4 steps of the whole engine through the C API, alone in its test binary so that the
 //! resident-set reading sees this instance only.
 
-mod common;
+mod support;
 
 use fmi_importer::OK;
 
@@ -16,11 +16,11 @@ const STEPS: usize = 50_000;
 
 #[test]
 fn many_steps_do_not_grow_memory() {
-    let i = common::engine().instantiate("memory", true).unwrap();
+    let i = support::engine().instantiate("memory", true).unwrap();
     i.initialize(0.0, None).unwrap();
-    let vr = |name: &str| common::engine().description.vr(name).unwrap();
+    let vr = |name: &str| support::engine().description.vr(name).unwrap();
     let mach = [vr("flight.Mach")];
-    let outputs: Vec<u32> = common::engine()
+    let outputs: Vec<u32> = support::engine()
         .description
         .variables
         .iter()

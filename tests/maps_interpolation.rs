@@ -4,9 +4,9 @@
 //! grid lines, flagged finite extrapolation, and errors (never panics or NaN) for bad input.
 //! Each tolerance is stated where it is used.
 
-mod maps_common;
+mod support;
 
-use maps_common::{compressor, map_path, turbine, RawTable, COMPRESSOR_MAPS, TURBINE_MAPS};
+use support::maps::{compressor, map_path, turbine, RawTable, COMPRESSOR_MAPS, TURBINE_MAPS};
 use tbcc::turbofan::map::{
     AxisPosition, CompressorMap, DesignPoint, GridPosition, Interpolation, MapError, MapValue,
     ScaledCompressorMap, ScaledTurbineMap, TurbineMap,

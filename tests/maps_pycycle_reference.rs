@@ -1,6 +1,6 @@
 //! Map lookups, map scaling and surge margins against NASA pyCycle's published mixed-flow
 //! turbofan (om-pycycle 4.4.0, example `mixedflow_turbofan`; the values below are copied at
-//! full precision from /work/shared/reference/pycycle-mixedflow-turbofan.json, keys
+//! full precision from ../shared/reference/pycycle-mixedflow-turbofan.json, keys
 //! `points.DESIGN` and `points.OD`, `comp.{fan,lpc,hpc}` and `turb.{hpt,lpt}`).
 //!
 //! pyCycle interpolates its maps multilinearly (`slinear`), so `Interpolation::Multilinear`
@@ -18,9 +18,9 @@
 //! (Fritsch & Carlson 1980), so it is not negligible beside E; then propagated through the
 //! scaling and surge-margin formulas.
 
-mod maps_common;
+mod support;
 
-use maps_common::{compressor, turbine, RawTable};
+use support::maps::{compressor, turbine, RawTable};
 use tbcc::turbofan::map::{
     CompressorMap, CompressorMapCoordinates, DesignPoint, Interpolation, MapScalars,
     ScaledCompressorMap, ScaledTurbineMap,

@@ -4,7 +4,7 @@
 //! (a warning with a message), every output is finite, and the instance goes on; inputs
 //! outside the declared ranges are refused at fmi2SetReal/fmi2SetInteger.
 
-mod common;
+mod support;
 
 use fmi_importer::{Instance, Vr, ERROR, OK, WARNING};
 
@@ -142,7 +142,7 @@ fn random_inputs(random: &mut Random) -> ([f64; 5], i32) {
 
 #[test]
 fn ten_thousand_random_points_step_with_ok_or_warning_and_finite_outputs() {
-    let fmu = common::engine();
+    let fmu = support::engine();
     let mut engine = engine(fmu);
     let mut random = Random(2011);
     let mut warned = 0;
@@ -159,7 +159,7 @@ fn ten_thousand_random_points_step_with_ok_or_warning_and_finite_outputs() {
 
 #[test]
 fn a_hundred_random_histories_step_with_ok_or_warning_and_finite_outputs() {
-    let fmu = common::engine();
+    let fmu = support::engine();
     let mut random = Random(1968);
     let (mut steps, mut warned) = (0, 0);
     for history in 0..100 {
@@ -199,7 +199,7 @@ fn a_hundred_random_histories_step_with_ok_or_warning_and_finite_outputs() {
 
 #[test]
 fn inputs_outside_their_ranges_are_refused_and_change_nothing() {
-    let fmu = common::engine();
+    let fmu = support::engine();
     let engine = engine(fmu);
     let description = &fmu.description;
     let vr = |name: &str| description.vr(name).expect(name);

@@ -4,11 +4,11 @@
 //! element limit, or a non-converged balance), never a panic or NaN. Warm starts from
 //! the previous point, continuation from the last converged point where that fails.
 
-mod turbofan_common;
+mod support;
 
+use support::turbofan::engine;
 use tbcc::turbofan::definition::{AltitudeKind, FlightCondition};
 use tbcc::turbofan::{PowerSetting, TurbofanError};
-use turbofan_common::engine;
 
 #[test]
 fn envelope_points_converge_or_return_named_limits() {

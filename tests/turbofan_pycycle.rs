@@ -1,15 +1,15 @@
 //! The turbofan against pyCycle's published `mixedflow_turbofan` case
-//! (/work/shared/reference/pycycle-mixedflow-turbofan.json: om-pycycle 4.4.0, CEA
+//! (../shared/reference/pycycle-mixedflow-turbofan.json: om-pycycle 4.4.0, CEA
 //! equilibrium thermodynamics). Tolerances: DESIGN 1 % and OD (T4 = 3100 R) 1.5 % on
 //! net and gross thrust, fuel flow, TSFC and airflow; the other quantities are printed
 //! (`cargo test --test turbofan_pycycle -- --nocapture`).
 
-mod turbofan_common;
+mod support;
 
 use serde_json::Value;
+use support::turbofan::*;
 use tbcc::turbofan::validation::{deltas, table};
 use tbcc::turbofan::Performance;
-use turbofan_common::*;
 
 fn compare(performance: &Performance, point: &Value, tolerance: f64) {
     let deltas = deltas(performance, point).expect("the reference has every field");

@@ -4,10 +4,10 @@
 //! 63 % time constant between 0.05 s and 5 s (rotor inertias 2.0 and 0.6 kg m^2 from
 //! the definition: assumed values of the order of an engine of this airflow).
 
-mod turbofan_common;
+mod support;
 
+use support::turbofan::engine;
 use tbcc::turbofan::PowerSetting;
-use turbofan_common::engine;
 
 #[test]
 fn throttle_step_spools_up_with_a_physical_time_constant() {

@@ -13,27 +13,31 @@
 //! Missing build tools are installed on first use into `target/tools/`: cargo-zigbuild from
 //! crates.io and zig from the `ziglang` package on PyPI.
 
+use fmi_export::{documentation, FmuModel, ModelDescription};
 use fmi_importer::{Fmu, OK, WARNING};
+use fmu::readme;
 use std::path::{Path, PathBuf};
 use std::process::Command;
-use tbcc::fmi::{documentation, FmuModel, ModelDescription};
 
 /// One exported model: its name, the cdylib crate that exports it and its resources.
 struct Export {
     description: ModelDescription,
     package: &'static str,
     library: &'static str,
-    crate_dir: &'static str,
+    /// The folder (relative to the repository) copied into the FMU's `resources/`.
+    resources: Option<&'static str>,
     overview: &'static str,
 }
 
 fn exports() -> Result<Vec<Export>, String> {
     Ok(vec![
         Export {
-            description: ModelDescription::new(tbcc::models::TbccEngine::info())?,
+            description: ModelDescription::new(tbcc_engine_model::TbccEngine::info())
+                .map_err(|e| e.to_string())?,
             package: "tbcc-engine-fmu",
             library: "libtbcc_engine.so",
-            crate_dir: "fmu/tbcc_engine",
+            // The physics crate's engine definitions and maps (tbcc::resources).
+            resources: Some("resources"),
             overview:
                 "<p>The engine a vehicle trajectory simulation couples to: it takes the flight \
                    condition (Mach, altitude, temperature offset) and the power setting every \
@@ -42,10 +46,11 @@ fn exports() -> Result<Vec<Export>, String> {
                    equations and valid ranges.</p>",
         },
         Export {
-            description: ModelDescription::new(tbcc::models::HypersonicVehicle::info())?,
+            description: ModelDescription::new(hypersonic_vehicle_model::HypersonicVehicle::info())
+                .map_err(|e| e.to_string())?,
             package: "hypersonic-vehicle-fmu",
             library: "libhypersonic_vehicle.so",
-            crate_dir: "fmu/hypersonic_vehicle",
+            resources: None,
             overview:
                 "<p>The vehicle the TBCC engine flies in: a point mass in the vertical plane \
                    with the NASA winged-cone aerodynamics and its own guidance (take-off roll, \
@@ -196,7 +201,7 @@ fn files_under(dir: &Path) -> Vec<(String, PathBuf)> {
 fn update_readme(root: &Path, export: &Export) -> Result<(), String> {
     let path = root.join("README.md");
     let readme = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let updated = documentation::with_readme_table(&readme, &export.description.info)?;
+    let updated = readme::with_variable_table(&readme, &export.description.info)?;
     if updated != readme {
         std::fs::write(&path, updated).map_err(|e| format!("{}: {e}", path.display()))?;
     }
@@ -224,8 +229,9 @@ fn pack(root: &Path, target: &Path, export: &Export, library: &Path) -> Result<P
         export.overview,
     );
     add_file(&mut zip, "documentation/index.html", page.as_bytes())?;
-    let resources = root.join(export.crate_dir).join("resources");
-    let resource_files = files_under(&resources);
+    let resource_files = export
+        .resources
+        .map_or_else(Vec::new, |folder| files_under(&root.join(folder)));
     if resource_files.is_empty() {
         // Importers pass a resources URI either way; keep the folder so it exists.
         zip.add_directory("resources/", zip::write::SimpleFileOptions::default())

@@ -7,7 +7,8 @@ use std::collections::HashMap;
 use std::io::Write;
 use std::process::ExitCode;
 
-use tbcc::turbofan::definition::{resources_dir, AltitudeKind, FlightCondition};
+use tbcc::resources;
+use tbcc::turbofan::definition::{AltitudeKind, FlightCondition};
 use tbcc::turbofan::{EngineDefinition, OperatingPoint, PowerSetting, Turbofan};
 
 const USAGE: &str = "\
@@ -123,7 +124,7 @@ impl Arguments {
 
     fn engine(&self) -> CliResult<Turbofan> {
         let path = self.values.get("engine").map_or_else(
-            || resources_dir().join("engines/pycycle_mixedflow.json"),
+            || resources::repository().join("engines/pycycle_mixedflow.json"),
             std::path::PathBuf::from,
         );
         let definition = EngineDefinition::from_json_path(&path).map_err(|e| e.to_string())?;

@@ -64,7 +64,7 @@ impl PlantParameters {
     /// scale 1 behind the default inlet.
     pub fn repository_default() -> PlantParameters {
         PlantParameters {
-            resources: crate::turbofan::definition::resources_dir(),
+            resources: crate::resources::repository(),
             definition_file: DEFAULT_DEFINITION_FILE.into(),
             scale: 1.0,
             inlet_design_mach: InletParameters::default().design_mach,

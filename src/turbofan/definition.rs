@@ -4,7 +4,7 @@
 //! bleeds, pressure losses, Cfg, offtake, spool speeds, map names) plus what off-design
 //! operation needs (rotor inertias, power-setting schedule, operating limits).
 //!
-//! Read from JSON files under `fmu/tbcc_engine/resources/engines/`. SI units (K, Pa,
+//! Read from JSON files under `resources/engines/`. SI units (K, Pa,
 //! kg/s, N, W, m, kg m^2); spool speeds in rpm, as the component maps and pyCycle use
 //! them (the field names say so). The element set and stations follow pyCycle's
 //! `mixedflow_turbofan` example (Hendricks & Gray, Aerospace 6(8) 87, 2019).
@@ -348,9 +348,4 @@ impl EngineDefinition {
                 quantity: "burner.design_exit_temperature_k",
             })
     }
-}
-
-/// Directory of the engine resources (`fmu/tbcc_engine/resources`) in this repository.
-pub fn resources_dir() -> std::path::PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("fmu/tbcc_engine/resources")
 }

@@ -443,9 +443,9 @@ fn reheat(temperature: Option<f64>) -> Reheat {
 
 impl Turbofan {
     /// Designs the engine from `definition` with the maps of this repository's
-    /// resources folder ([`super::definition::resources_dir`]).
+    /// resources folder ([`crate::resources::repository`]).
     pub fn design(definition: EngineDefinition) -> TurbofanResult<Turbofan> {
-        Turbofan::design_with_resources(definition, &super::definition::resources_dir())
+        Turbofan::design_with_resources(definition, &crate::resources::repository())
     }
 
     /// Designs the engine from `definition`: solves the design balance, sizes every

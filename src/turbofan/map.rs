@@ -4,7 +4,7 @@
 //! # Data
 //! The maps are pyCycle's published maps (package `om-pycycle` 4.4.0, `pycycle/maps/`,
 //! themselves Python versions of NPSS map files), converted to JSON by
-//! `scripts/convert_maps.py` into `fmu/tbcc_engine/resources/maps/`. Reference for pyCycle:
+//! `scripts/convert_maps.py` into `resources/maps/`. Reference for pyCycle:
 //! E. S. Hendricks and J. S. Gray, "pyCycle: A Tool for Efficient Optimization of Gas
 //! Turbine Engine Cycles", Aerospace 6(8):87, 2019.
 //!

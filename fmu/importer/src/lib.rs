@@ -1,11 +1,14 @@
 //! A minimal FMI 2.0 co-simulation importer: unpacks an `.fmu`, reads the parts of
 //! modelDescription.xml a master needs, loads `binaries/linux64/<id>.so` with libloading and
 //! drives it through the C API exactly as importers do, with a real variadic logger
-//! (`c/logger.c`). The packaging tool, the integration tests and the benchmarks use it.
+//! (`c/logger.c`). The packaging tool, the integration tests and the benchmarks use it;
+//! [`packed`] finds and loads the FMUs the packager wrote.
 
 // FMU-state pointers are passed through untouched on purpose: checking what the FMU does with
 // foreign or stale ones is part of what the tests drive.
 #![allow(clippy::not_unsafe_ptr_arg_deref)]
+
+pub mod packed;
 
 use libloading::Library;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};

@@ -282,24 +282,9 @@ pub fn write_csv(record: &Record, every: usize, path: &Path) -> Result<(), Strin
     std::fs::write(path, out).map_err(|e| format!("{}: {e}", path.display()))
 }
 
-const README_BEGIN: &str = "<!-- mission:summary:begin -->";
-const README_END: &str = "<!-- mission:summary:end -->";
-
 /// The README with the summary table between its markers replaced by `summary`'s.
 pub fn with_readme_table(readme: &str, summary: &Summary) -> Result<String, String> {
-    let begin = readme
-        .find(README_BEGIN)
-        .ok_or_else(|| format!("README.md has no {README_BEGIN}"))?;
-    let end = readme
-        .find(README_END)
-        .filter(|&e| e > begin)
-        .ok_or_else(|| format!("README.md has no {README_END} after {README_BEGIN}"))?;
-    Ok(format!(
-        "{}{README_BEGIN}\n{}{}",
-        &readme[..begin],
-        summary.markdown(),
-        &readme[end..]
-    ))
+    crate::readme::with_block(readme, "mission:summary", &summary.markdown())
 }
 
 #[cfg(test)]
@@ -322,10 +307,14 @@ mod tests {
 
     #[test]
     fn the_readme_table_is_replaced_between_its_markers_only() {
-        let readme = format!("intro\n{README_BEGIN}\nold\n{README_END}\nrest\n");
+        let (begin, end) = (
+            "<!-- mission:summary:begin -->",
+            "<!-- mission:summary:end -->",
+        );
+        let readme = format!("intro\n{begin}\nold\n{end}\nrest\n");
         let out = with_readme_table(&readme, &summary()).unwrap();
-        assert!(out.starts_with(&format!("intro\n{README_BEGIN}\n| figure |")));
-        assert!(out.ends_with(&format!("|\n{README_END}\nrest\n")));
+        assert!(out.starts_with(&format!("intro\n{begin}\n| figure |")));
+        assert!(out.ends_with(&format!("|\n{end}\nrest\n")));
         assert!(out.contains("| largest deviation from it through the transition | 5.00 % |"));
         assert!(out.contains("| mode transition ends (ramjet only) | not reached |"));
         assert!(!out.contains("old"));
