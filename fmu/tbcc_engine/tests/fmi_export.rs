@@ -66,6 +66,19 @@ fn binary_is_never_unloaded() {
 }
 
 #[test]
+fn binary_holds_no_path_of_the_repository_resources() {
+    // The FMU finds its data through the importer's resource location only.
+    let bytes = std::fs::read(binary()).unwrap();
+    let repository = tbcc::resources::repository();
+    let path = repository.to_str().unwrap().as_bytes();
+    assert!(
+        !bytes.windows(path.len()).any(|w| w == path),
+        "the binary contains {}",
+        repository.display()
+    );
+}
+
+#[test]
 fn platform_and_version() {
     let fmu = engine();
     assert_eq!(fmu.types_platform(), "default");
