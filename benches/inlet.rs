@@ -11,10 +11,11 @@
 use std::hint::black_box;
 use std::time::Instant;
 
+use tbcc::flight::FlightState;
 use tbcc::gas::FlowStation;
 use tbcc::gas::GasModel;
 use tbcc::inlet::drag::installation_drag;
-use tbcc::inlet::{EngineDemand, FlightCondition, Inlet};
+use tbcc::inlet::{EngineDemand, Inlet};
 use tbcc::installation::{
     InstalledRamjetMode, NozzleStream, SharedNozzle, SharedNozzleParameters,
     DEFAULT_DYNAMIC_PRESSURE,
@@ -40,10 +41,10 @@ fn median_us_per_call(repeats: usize, calls: usize, mut run: impl FnMut()) -> f6
 
 fn main() {
     let inlet = Inlet::default_thermally_perfect().expect("default inlet");
-    let flights: Vec<FlightCondition> = (0..MACH_POINTS)
+    let flights: Vec<FlightState> = (0..MACH_POINTS)
         .map(|i| {
             let mach = 5.0 * i as f64 / (MACH_POINTS - 1) as f64;
-            FlightCondition::at_altitude(mach, 15_000.0, 0.0).expect("flight condition")
+            FlightState::new(mach, 15_000.0, 0.0).expect("flight condition")
         })
         .collect();
     // Corrected-flow demands are set relative to the critical one at each Mach number.
@@ -103,7 +104,7 @@ fn main() {
             (
                 solution.engine_face,
                 solution.free_stream_static.velocity,
-                flight.static_pressure,
+                flight.ambient.pressure,
             )
         })
         .collect();

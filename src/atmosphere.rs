@@ -32,6 +32,12 @@
 //! temperature is `T_std(H) + dT`, the pressure stays the standard pressure at that altitude,
 //! and density and speed of sound follow from the offset temperature through the same
 //! eqs. (42) and (50) (with `T_M = T M0 / M`); viscosity uses the offset temperature.
+//!
+//! Constant dynamic-pressure path ([`constant_q_point`]): the altitude where
+//! `q = gamma p M^2 / 2` has a given value, by Newton steps on `ln p` with the hydrostatic
+//! `dp/dh = -p / H_p`, `H_p = R T_std / g(Z)`, `g(Z) = g0 (r0 / (r0 + Z))^2`
+//! ([`gravity`], the inverse-square law behind eq. (17)); the density scale height there
+//! follows from `rho = p / (R T)`: `1/H_rho = 1/H_p + (dT/dZ) / T`.
 
 use thiserror::Error;
 
@@ -304,6 +310,80 @@ fn state(
         speed_of_sound: (HEAT_CAPACITY_RATIO * AIR_GAS_CONSTANT * molecular_temperature).sqrt(),
         dynamic_viscosity: SUTHERLAND_COEFFICIENT * temperature * temperature.sqrt()
             / (temperature + SUTHERLAND_TEMPERATURE),
+    })
+}
+
+/// Acceleration of gravity at geometric altitude `geometric_altitude` [m], m/s^2.
+pub fn gravity(geometric_altitude: f64) -> f64 {
+    let ratio = EARTH_RADIUS / (EARTH_RADIUS + geometric_altitude);
+    STANDARD_GRAVITY * ratio * ratio
+}
+
+/// A point of a constant-dynamic-pressure path.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ConstantQPoint {
+    /// Geometric altitude where q has the wanted value at the Mach number [m].
+    pub altitude: f64,
+    /// Density scale height there, -rho/(d rho/dZ) [m]: moving along the path at speed V,
+    /// dZ/dt = 2 H_rho (dV/dt)/V keeps rho V^2/2 constant.
+    pub density_scale_height: f64,
+}
+
+/// The geometric altitude where the dynamic pressure at `mach` is `dynamic_pressure` [Pa]
+/// on a day `delta_isa` [K] off standard, clamped to the atmosphere's range (with a zero
+/// scale height at the clamps), by Newton steps on ln p from `guess` [m] (module notes).
+pub fn constant_q_point(
+    dynamic_pressure: f64,
+    mach: f64,
+    delta_isa: f64,
+    guess: f64,
+) -> Result<ConstantQPoint, AtmosphereError> {
+    let standard_day =
+        |altitude: f64| at_geometric_altitude(altitude, 0.0).map(|s| (s.pressure, s.temperature));
+    let pressure_scale_height = |altitude: f64, standard_temperature: f64| {
+        AIR_GAS_CONSTANT * standard_temperature / gravity(altitude)
+    };
+    let mach = mach.max(1e-3);
+    let target = 2.0 * dynamic_pressure / (HEAT_CAPACITY_RATIO * mach * mach);
+    for (bound, beyond) in [
+        (
+            GEOMETRIC_ALTITUDE_MIN,
+            target >= standard_day(GEOMETRIC_ALTITUDE_MIN)?.0,
+        ),
+        (
+            GEOMETRIC_ALTITUDE_MAX,
+            target <= standard_day(GEOMETRIC_ALTITUDE_MAX)?.0,
+        ),
+    ] {
+        if beyond {
+            return Ok(ConstantQPoint {
+                altitude: bound,
+                density_scale_height: 0.0,
+            });
+        }
+    }
+    let mut altitude = guess.clamp(GEOMETRIC_ALTITUDE_MIN, GEOMETRIC_ALTITUDE_MAX);
+    // Exact in one step in the isothermal layers; a few steps in the others.
+    for _ in 0..30 {
+        let (pressure, temperature) = standard_day(altitude)?;
+        let step = pressure_scale_height(altitude, temperature) * (pressure / target).ln();
+        altitude = (altitude + step).clamp(GEOMETRIC_ALTITUDE_MIN, GEOMETRIC_ALTITUDE_MAX);
+        if step.abs() < 1e-4 {
+            break;
+        }
+    }
+    let (_, temperature) = standard_day(altitude)?;
+    let delta = if altitude + 10.0 <= GEOMETRIC_ALTITUDE_MAX {
+        10.0
+    } else {
+        -10.0
+    };
+    let lapse = (standard_day(altitude + delta)?.1 - temperature) / delta;
+    let inverse =
+        1.0 / pressure_scale_height(altitude, temperature) + lapse / (temperature + delta_isa);
+    Ok(ConstantQPoint {
+        altitude,
+        density_scale_height: 1.0 / inverse,
     })
 }
 

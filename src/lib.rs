@@ -10,6 +10,7 @@
 //! * [`ramjet`]: subsonic-combustion ramjet (diffuser, flame holders, Rayleigh heat addition,
 //!   variable convergent-divergent nozzle).
 //! * [`atmosphere`]: U.S. Standard Atmosphere 1976.
+//! * [`flight`]: the flight condition at station 0, computed once and read by every part.
 //! * [`cycle`]: turbofan cycle elements (inlet, ducts, compressors, burners, turbines,
 //!   shafts, mixer, nozzle) with design and off-design modes.
 //! * [`turbofan`]: turbofan component maps (NASA maps from pyCycle) and, to come, its cycle.
@@ -21,6 +22,7 @@
 pub mod atmosphere;
 pub mod cycle;
 pub mod error;
+pub mod flight;
 pub mod fmi;
 pub mod gas;
 pub mod inlet;

@@ -265,7 +265,7 @@ fn off_design_in_design_sizing_reproduces_design() {
 fn nonphysical_inputs_are_errors_not_panics() {
     let model = model();
     let inlet = air(20.0, 100_000.0, 300.0);
-    assert!(matches!(Duct::new(1.5), Err(GasError::OutOfRange { .. })));
+    assert!(matches!(Duct::new(1.5), Err(GasError::OutOfRange(_))));
     assert!(Duct::new(f64::NAN).is_err());
     assert!(Inlet::new(1.2).is_err());
     assert!(CompressorBleed::new(0.1, 1.5, 0.5).is_err());

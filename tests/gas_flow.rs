@@ -2,6 +2,7 @@
 //! thermally and calorically perfect models, duct flows, nozzle regimes and the burner
 //! energy balance.
 
+use tbcc::error::RangeError;
 use tbcc::gas::duct::{
     fanno_choking_friction, fanno_friction, rayleigh_choking_heat, rayleigh_heat_addition,
 };
@@ -346,7 +347,7 @@ fn burner_energy_balance_both_ways() {
         };
         assert!(matches!(
             burner.fuel_for_exit_temperature(&model, &inlet, beyond),
-            Err(GasError::OutOfRange { .. })
+            Err(GasError::OutOfRange(_))
         ));
     }
     let model = GasModel::calorically_perfect_jet_a();
@@ -385,10 +386,10 @@ fn rayleigh_heat_addition_solves_within_the_gas_range_at_low_entry_mach() {
     // range, not thermal choking.
     assert!(matches!(
         rayleigh_choking_heat(&inlet, 0.1),
-        Err(GasError::OutOfRange { .. })
+        Err(GasError::OutOfRange(_))
     ));
     match rayleigh_heat_addition(&inlet, 0.1, 5e6) {
-        Err(GasError::OutOfRange { max, .. }) => {
+        Err(GasError::OutOfRange(RangeError { max, .. })) => {
             // The largest heat the range holds is solvable; its exit total temperature
             // is the range top.
             let top = rayleigh_heat_addition(&inlet, 0.1, max * (1.0 - 1e-12)).unwrap();

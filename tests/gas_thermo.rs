@@ -1,6 +1,7 @@
 //! Thermally perfect air and combustion products against published gas tables, and the
 //! accuracy of the inverses T(h), T(s0).
 
+use tbcc::error::RangeError;
 use tbcc::gas::{Fuel, Gas, GasError, GasKind, GasModel};
 
 /// Ideal-gas properties of air, Cengel & Boles, *Thermodynamics: An Engineering
@@ -115,19 +116,21 @@ fn outside_the_range_is_an_error_naming_the_quantity() {
     let air = Gas::thermally_perfect_air();
     for t in [119.9, 3000.1, f64::NAN, -1.0] {
         match air.cp(t) {
-            Err(GasError::OutOfRange { min, max, .. }) => assert_eq!((min, max), (120.0, 3000.0)),
+            Err(GasError::OutOfRange(RangeError { min, max, .. })) => {
+                assert_eq!((min, max), (120.0, 3000.0))
+            }
             other => panic!("cp({t}) gave {other:?}"),
         }
     }
     let too_hot = air.enthalpy(3000.0).unwrap() + 1.0;
     assert!(matches!(
         air.temperature_from_enthalpy(too_hot),
-        Err(GasError::OutOfRange { .. })
+        Err(GasError::OutOfRange(_))
     ));
     let model = GasModel::thermally_perfect_jet_a();
     let rich = model.stoichiometric_fuel_air_ratio() * 1.0001;
     match model.gas(rich) {
-        Err(GasError::OutOfRange { quantity, max, .. }) => {
+        Err(GasError::OutOfRange(RangeError { quantity, max, .. })) => {
             assert_eq!(quantity, "fuel-air ratio");
             assert_eq!(max, model.stoichiometric_fuel_air_ratio());
         }

@@ -194,7 +194,7 @@ fn thermally_perfect_and_perfect_gas_designs_agree_within_two_percent() {
 #[test]
 fn shock_on_lip_at_design() {
     let inlet = Inlet::default_thermally_perfect().unwrap();
-    let flight = tbcc::inlet::FlightCondition::at_altitude(4.0, 20_000.0, 0.0).unwrap();
+    let flight = tbcc::flight::FlightState::new(4.0, 20_000.0, 0.0).unwrap();
     let solution = inlet
         .solve(&flight, tbcc::inlet::EngineDemand::Critical)
         .unwrap();

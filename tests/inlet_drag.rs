@@ -8,16 +8,15 @@
 //! * bleed and bypass drag against the NACA 1135 closed forms of a sonic exit in a
 //!   calorically perfect gas.
 
+use tbcc::flight::FlightState;
 use tbcc::inlet::drag::{
     bleed_drag, bypass_drag, installation_drag, lip_suction_factor, spillage_drag,
     DEFAULT_BLEED_EXIT_ANGLE, DEFAULT_BYPASS_EXIT_ANGLE,
 };
-use tbcc::inlet::{
-    EngineDemand, FlightCondition, Inlet, InletParameters, InletSolution, RAMP_SHOCKS,
-};
+use tbcc::inlet::{EngineDemand, Inlet, InletParameters, InletSolution, RAMP_SHOCKS};
 
 fn solve(inlet: &Inlet, mach: f64, altitude: f64, demand: EngineDemand) -> InletSolution {
-    let flight = FlightCondition::at_altitude(mach, altitude, 0.0).unwrap();
+    let flight = FlightState::new(mach, altitude, 0.0).unwrap();
     inlet.solve(&flight, demand).unwrap()
 }
 
@@ -61,7 +60,7 @@ fn momentum_balance(inlet: &Inlet, s: &InletSolution) -> (f64, f64) {
     breaks.push(ramp_at_lip);
     breaks.push(1.0);
     breaks.sort_by(f64::total_cmp);
-    let p0 = s.flight.static_pressure;
+    let p0 = s.flight.ambient.pressure;
     let (mut mass, mut momentum) = (0.0, 0.0);
     for pair in breaks.windows(2) {
         let middle = 0.5 * (pair[0] + pair[1]);
@@ -192,7 +191,7 @@ fn bleed_and_bypass_drag_match_the_sonic_exit_closed_form() {
     );
     assert!(s.bypass_flow > 0.0);
     let (p0, v0, tt) = (
-        s.flight.static_pressure,
+        s.flight.ambient.pressure,
         s.free_stream_static.velocity,
         s.free_stream.total_temperature(),
     );
@@ -238,7 +237,7 @@ fn dumped_air_that_cannot_leave_loses_its_ram_momentum() {
     let mut low = s;
     low.engine_face = s
         .engine_face
-        .with_total_pressure(0.9 * s.flight.static_pressure)
+        .with_total_pressure(0.9 * s.flight.ambient.pressure)
         .unwrap();
     let drag = bypass_drag(&low, 1.0, DEFAULT_BYPASS_EXIT_ANGLE).unwrap();
     assert!((drag - s.free_stream_static.velocity).abs() < 1e-12);

@@ -1,15 +1,16 @@
 //! Off-design inlet: recovery against MIL-E-5007D and Lu Jie et al. 2019, finiteness on a
 //! fine Mach grid at several altitudes, trends, flow bookkeeping and operating regimes.
 
+use tbcc::flight::FlightState;
 use tbcc::inlet::drag::installation_drag;
-use tbcc::inlet::{EngineDemand, FlightCondition, Inlet, InletSolution, OperatingRegime};
+use tbcc::inlet::{EngineDemand, Inlet, InletSolution, OperatingRegime};
 
 fn inlet() -> Inlet {
     Inlet::default_thermally_perfect().unwrap()
 }
 
 fn solve(inlet: &Inlet, mach: f64, altitude: f64, demand: EngineDemand) -> InletSolution {
-    let flight = FlightCondition::at_altitude(mach, altitude, 0.0).unwrap();
+    let flight = FlightState::new(mach, altitude, 0.0).unwrap();
     inlet.solve(&flight, demand).unwrap()
 }
 
@@ -293,18 +294,27 @@ fn regimes_follow_the_corrected_flow_demand() {
 #[test]
 fn invalid_inputs_are_errors_not_panics() {
     let inlet = inlet();
-    assert!(FlightCondition::new(f64::NAN, 216.65, 5_000.0).is_err());
-    assert!(FlightCondition::new(7.0, 216.65, 5_000.0).is_err());
-    assert!(FlightCondition::new(2.0, -1.0, 5_000.0).is_err());
-    assert!(FlightCondition::at_altitude(2.0, 200_000.0, 0.0).is_err());
-    let flight = FlightCondition::at_altitude(2.0, 10_000.0, 0.0).unwrap();
+    assert!(FlightState::new(2.0, 200_000.0, 0.0).is_err());
+    let flight = FlightState::new(2.0, 10_000.0, 0.0).unwrap();
+    for mach in [f64::NAN, 7.0] {
+        let bad = FlightState { mach, ..flight };
+        assert!(inlet.solve(&bad, EngineDemand::Critical).is_err());
+    }
+    let cold = FlightState {
+        ambient: tbcc::atmosphere::AtmosphereState {
+            temperature: -1.0,
+            ..flight.ambient
+        },
+        ..flight
+    };
+    assert!(inlet.solve(&cold, EngineDemand::Critical).is_err());
     assert!(inlet
         .solve(&flight, EngineDemand::CorrectedFlow(f64::NAN))
         .is_err());
     assert!(inlet
         .solve(&flight, EngineDemand::CorrectedFlow(-1.0))
         .is_err());
-    let bad = FlightCondition {
+    let bad = FlightState {
         mach: f64::INFINITY,
         ..flight
     };

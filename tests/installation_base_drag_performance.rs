@@ -2,7 +2,8 @@
 //! coefficient 0.12 + 0.13 M^2 subsonic, 0.25/M supersonic, on the base area not filled
 //! by the jet) and the installed-performance bookkeeping of Wang et al. 2011, eqs. 3-4.
 
-use tbcc::inlet::{EngineDemand, FlightCondition, Inlet};
+use tbcc::flight::FlightState;
+use tbcc::inlet::{EngineDemand, Inlet};
 use tbcc::installation::{
     installed_performance, nozzle_base_drag, BasePressureCorrelation, InstallationDrags,
     InstallationError,
@@ -38,7 +39,7 @@ fn base_drag_is_charged_on_the_area_the_jet_leaves_open() {
     let inlet = Inlet::default_thermally_perfect().unwrap();
     let solution = inlet
         .solve(
-            &FlightCondition::at_altitude(2.0, 12_000.0, 0.0).unwrap(),
+            &FlightState::new(2.0, 12_000.0, 0.0).unwrap(),
             EngineDemand::Critical,
         )
         .unwrap();
@@ -70,7 +71,7 @@ fn base_drag_is_charged_on_the_area_the_jet_leaves_open() {
     // At rest there is no dynamic pressure and no base drag.
     let at_rest = inlet
         .solve(
-            &FlightCondition::at_altitude(0.0, 0.0, 0.0).unwrap(),
+            &FlightState::new(0.0, 0.0, 0.0).unwrap(),
             EngineDemand::Critical,
         )
         .unwrap();
@@ -141,7 +142,7 @@ fn non_positive_installed_thrust_and_no_fuel_are_flags_not_nan() {
     ] {
         assert!(matches!(
             installed_performance(net, drags(), fuel),
-            Err(InstallationError::OutOfRange { .. })
+            Err(InstallationError::OutOfRange(_))
         ));
     }
     let nan_drag = InstallationDrags {

@@ -1,16 +1,14 @@
 //! Air-valve flow split: mass conservation of the inlet's flow through the two ducts,
 //! the bypass doors and the bleed, and the bypass drag of the dump.
 
+use tbcc::flight::FlightState;
 use tbcc::inlet::drag::{bypass_drag, DEFAULT_BYPASS_EXIT_ANGLE};
-use tbcc::inlet::{EngineDemand, FlightCondition, Inlet, InletSolution};
+use tbcc::inlet::{EngineDemand, Inlet, InletSolution};
 use tbcc::installation::{split_engine_flow, DuctAcceptance, InstallationError};
 
 fn solve(inlet: &Inlet, mach: f64, altitude: f64, demand: EngineDemand) -> InletSolution {
     inlet
-        .solve(
-            &FlightCondition::at_altitude(mach, altitude, 0.0).unwrap(),
-            demand,
-        )
+        .solve(&FlightState::new(mach, altitude, 0.0).unwrap(), demand)
         .unwrap()
 }
 
@@ -125,7 +123,7 @@ fn invalid_valve_positions_and_capacities_are_errors() {
     for valve in [-0.1, 1.1, f64::NAN, f64::INFINITY] {
         assert!(matches!(
             split_engine_flow(&solution, valve, all, all),
-            Err(InstallationError::OutOfRange { .. })
+            Err(InstallationError::OutOfRange(_))
         ));
     }
     for capacity in [-1.0, f64::NAN] {

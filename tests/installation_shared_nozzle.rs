@@ -3,8 +3,9 @@
 //! one-stream limits equal to the single-stream `gas::Nozzle`, and the lossless mixing of
 //! two identical streams.
 
+use tbcc::flight::FlightState;
 use tbcc::gas::{FlowStation, GasModel, Nozzle};
-use tbcc::inlet::{EngineDemand, FlightCondition, Inlet};
+use tbcc::inlet::{EngineDemand, Inlet};
 use tbcc::installation::{InstallationError, NozzleStream, SharedNozzle, SharedNozzleParameters};
 use tbcc::ramjet::{Ramjet, RamjetParameters};
 
@@ -164,7 +165,7 @@ fn ramjet_alone_through_the_shared_nozzle_matches_the_ramjet_nozzle() {
     // Behind the default inlet at Mach 3, 18 km; shared section as large as the ramjet's
     // own variable nozzle (area ratio 12, no geometric cap).
     let inlet = Inlet::default_thermally_perfect().unwrap();
-    let flight = FlightCondition::at_altitude(3.0, 18_000.0, 0.0).unwrap();
+    let flight = FlightState::new(3.0, 18_000.0, 0.0).unwrap();
     let solution = inlet.solve(&flight, EngineDemand::Critical).unwrap();
     let entry = solution.engine_face;
     let area = entry
@@ -177,7 +178,7 @@ fn ramjet_alone_through_the_shared_nozzle_matches_the_ramjet_nozzle() {
         .solve(
             &entry,
             solution.free_stream_static.velocity,
-            flight.static_pressure,
+            flight.ambient.pressure,
             0.8,
         )
         .unwrap();
@@ -186,7 +187,7 @@ fn ramjet_alone_through_the_shared_nozzle_matches_the_ramjet_nozzle() {
         throat_area: run.nozzle_throat_area,
     };
     let shared = nozzle(1e4)
-        .solve(None, Some(&stream), flight.static_pressure)
+        .solve(None, Some(&stream), flight.ambient.pressure)
         .unwrap();
     assert!(relative(shared.exit_area, run.nozzle_exit_area) < 1e-9);
     assert!(relative(shared.nozzle.gross_thrust, run.nozzle.gross_thrust) < 1e-9);

@@ -7,9 +7,11 @@
 //! `F = (1 + f) W0 V9 - W0 V0`. Plus thermal choking, the equivalence-ratio limits and a
 //! thermally perfect sweep behind the inlet.
 
+use tbcc::error::RangeError;
+use tbcc::flight::FlightState;
 use tbcc::gas::perfect;
 use tbcc::gas::{FlowBranch, FlowStation, GasModel};
-use tbcc::inlet::{EngineDemand, FlightCondition, Inlet};
+use tbcc::inlet::{EngineDemand, Inlet};
 use tbcc::ramjet::{Ramjet, RamjetError, RamjetParameters, STANDARD_GRAVITY};
 
 const GAMMA: f64 = 1.4;
@@ -173,10 +175,10 @@ fn equivalence_ratio_limits_are_errors() {
     for phi in [0.2, 1.05, f64::NAN] {
         assert!(matches!(
             choking_case(phi),
-            Err(RamjetError::OutOfRange {
+            Err(RamjetError::OutOfRange(RangeError {
                 quantity: "equivalence ratio",
                 ..
-            })
+            }))
         ));
     }
 }
@@ -186,7 +188,7 @@ fn thermally_perfect_ramjet_behind_the_inlet() {
     // Combustor sized at the mode-transition Mach number of Wang et al. 2011 (2.5), where
     // the corrected flow is largest, for an entry Mach number of 0.15.
     let inlet = Inlet::default_thermally_perfect().unwrap();
-    let transition = FlightCondition::at_altitude(2.5, 20_000.0, 0.0).unwrap();
+    let transition = FlightState::new(2.5, 20_000.0, 0.0).unwrap();
     let sizing = inlet.solve(&transition, EngineDemand::Critical).unwrap();
     let area = sizing
         .engine_face
@@ -203,13 +205,13 @@ fn thermally_perfect_ramjet_behind_the_inlet() {
     .unwrap();
     for i in 0..=25 {
         let mach = 2.5 + 0.1 * i as f64;
-        let flight = FlightCondition::at_altitude(mach, 20_000.0, 0.0).unwrap();
+        let flight = FlightState::new(mach, 20_000.0, 0.0).unwrap();
         let s = inlet.solve(&flight, EngineDemand::Critical).unwrap();
         let r = ramjet
             .solve(
                 &s.engine_face,
                 s.free_stream_static.velocity,
-                flight.static_pressure,
+                flight.ambient.pressure,
                 0.8,
             )
             .unwrap();

@@ -15,12 +15,12 @@
 //!   exit pressure with the turbine's efficiency ([`super::turbine`]).
 
 use super::sizing::{ExitArea, ExitSizing, SizedStation};
-use crate::gas::error::check_range;
+use crate::error::RangeError;
 use crate::gas::{FlowStation, GasResult};
 
 /// Checks a fraction in [0, 1].
 fn check_fraction(quantity: &'static str, value: f64) -> GasResult<f64> {
-    check_range(quantity, value, 0.0, 1.0)
+    Ok(RangeError::check(quantity, value, 0.0, 1.0)?)
 }
 
 /// A compressor bleed port: fractions of inlet flow, of pressure rise and of work.

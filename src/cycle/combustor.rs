@@ -21,7 +21,7 @@
 
 use super::duct::{apply_pressure_loss, check_pressure_loss};
 use super::sizing::{ExitArea, ExitSizing, SizedStation};
-use crate::gas::error::{check_non_negative, check_range};
+use crate::error::RangeError;
 use crate::gas::{Burner, FlowStation, GasModel, GasResult};
 
 /// How the fuel flow is set.
@@ -70,7 +70,7 @@ impl Combustor {
             fuel_sensible_enthalpy,
             ..self.burner
         };
-        check_range(
+        RangeError::check(
             "fuel sensible enthalpy, J/kg",
             fuel_sensible_enthalpy,
             -1e6,
@@ -121,7 +121,7 @@ impl Combustor {
                 (solution.fuel_flow, solution.exit)
             }
             FuelSchedule::FuelToInletFlowRatio(ratio) => {
-                check_non_negative("fuel to inlet flow ratio", ratio)?;
+                RangeError::check_non_negative("fuel to inlet flow ratio", ratio)?;
                 let fuel_flow = ratio * inlet.mass_flow();
                 (
                     fuel_flow,

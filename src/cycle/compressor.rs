@@ -20,7 +20,7 @@
 
 use super::bleed::CompressorBleed;
 use super::sizing::{ExitArea, ExitSizing, SizedStation};
-use crate::gas::error::check_range;
+use crate::error::RangeError;
 use crate::gas::{FlowStation, GasResult};
 
 /// Sea-level standard temperature for corrected flow and speed, K.
@@ -65,7 +65,7 @@ pub struct CompressorSolution<const N: usize> {
 impl<const N: usize> Compressor<N> {
     /// Compressor with the given bleed ports (their flow fractions sum to at most 1).
     pub fn new(bleeds: [CompressorBleed; N]) -> GasResult<Compressor<N>> {
-        check_range(
+        RangeError::check(
             "sum of compressor bleed flow fractions",
             bleeds.iter().map(CompressorBleed::flow_fraction).sum(),
             0.0,
@@ -113,13 +113,13 @@ impl<const N: usize> Compressor<N> {
         isentropic_efficiency: f64,
         sizing: ExitSizing,
     ) -> GasResult<CompressorSolution<N>> {
-        check_range(
+        RangeError::check(
             "compressor pressure ratio",
             pressure_ratio,
             1.0,
             MAX_PRESSURE_RATIO,
         )?;
-        check_range(
+        RangeError::check(
             "compressor isentropic efficiency",
             isentropic_efficiency,
             0.05,

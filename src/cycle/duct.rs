@@ -6,7 +6,7 @@
 //! Design sizes the exit area from the exit Mach number; off-design takes that area.
 
 use super::sizing::{ExitArea, ExitSizing, SizedStation};
-use crate::gas::error::check_range;
+use crate::error::RangeError;
 use crate::gas::{FlowStation, GasResult};
 
 /// Largest accepted relative total-pressure loss.
@@ -14,12 +14,12 @@ pub const MAX_PRESSURE_LOSS: f64 = 0.99;
 
 /// Relative total-pressure loss dP/P in [0, 0.99], checked.
 pub(crate) fn check_pressure_loss(pressure_loss: f64) -> GasResult<f64> {
-    check_range(
+    Ok(RangeError::check(
         "relative total-pressure loss dP/P",
         pressure_loss,
         0.0,
         MAX_PRESSURE_LOSS,
-    )
+    )?)
 }
 
 /// The stream `inlet` after the relative total-pressure loss `pressure_loss`.

@@ -13,7 +13,7 @@
 //! Design sizes the exit area from the exit Mach number; off-design takes that area.
 
 use super::sizing::{ExitArea, ExitSizing, SizedStation};
-use crate::gas::error::check_range;
+use crate::error::RangeError;
 use crate::gas::{FlowStation, Gas, GasResult};
 
 /// The undisturbed stream ahead of the engine.
@@ -78,7 +78,7 @@ pub struct InletSolution {
 impl Inlet {
     /// Inlet with ram recovery Pt2/Pt0 in (0, 1].
     pub fn new(ram_recovery: f64) -> GasResult<Inlet> {
-        check_range("inlet ram recovery", ram_recovery, f64::MIN_POSITIVE, 1.0)?;
+        RangeError::check("inlet ram recovery", ram_recovery, f64::MIN_POSITIVE, 1.0)?;
         Ok(Inlet { ram_recovery })
     }
 

@@ -30,6 +30,7 @@
 
 use super::merge::merged_gas;
 use super::sizing::SizedStation;
+use crate::error::RangeError;
 use crate::gas::solve::illinois;
 use crate::gas::{FlowStation, Gas, GasError, GasModel, GasResult};
 
@@ -152,12 +153,12 @@ fn mixed_out(
     let sonic_impulse = impulse_at(sonic_temperature)?;
     let slow_impulse = impulse_at(slow_temperature)?;
     if !(impulse >= sonic_impulse && impulse <= slow_impulse) {
-        return Err(GasError::OutOfRange {
+        return Err(GasError::OutOfRange(RangeError {
             quantity: "mixer inlet impulse, N (below: mixed flow chokes)",
             value: impulse,
             min: sonic_impulse,
             max: slow_impulse,
-        });
+        }));
     }
     let temperature = illinois(
         "mixed-out static temperature",

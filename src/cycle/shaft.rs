@@ -11,7 +11,7 @@
 //! to zero through the spool speed; at design, [`Shaft::required_turbine_power`] gives
 //! the turbine power that balances the spool. Torque `Q = P / omega`.
 
-use crate::gas::error::{check_non_negative, check_range};
+use crate::error::RangeError;
 use crate::gas::{GasError, GasResult};
 
 /// A spool: mechanical efficiency and customer power offtake.
@@ -33,13 +33,13 @@ pub struct ShaftBalance {
 impl Shaft {
     /// Shaft with mechanical efficiency eta_m in (0, 1] and power offtake HPX (W, >= 0).
     pub fn new(mechanical_efficiency: f64, power_offtake: f64) -> GasResult<Shaft> {
-        check_range(
+        RangeError::check(
             "shaft mechanical efficiency",
             mechanical_efficiency,
             f64::MIN_POSITIVE,
             1.0,
         )?;
-        check_non_negative("shaft power offtake HPX, W", power_offtake)?;
+        RangeError::check_non_negative("shaft power offtake HPX, W", power_offtake)?;
         Ok(Shaft {
             mechanical_efficiency,
             power_offtake,
@@ -60,12 +60,12 @@ impl Shaft {
     ) -> GasResult<ShaftBalance> {
         let delivered = self.mechanical_efficiency * turbine_powers.iter().sum::<f64>();
         if !(delivered > 0.0 && delivered.is_finite()) {
-            return Err(GasError::OutOfRange {
+            return Err(GasError::OutOfRange(RangeError {
                 quantity: "turbine power delivered to the shaft, W",
                 value: delivered,
                 min: f64::MIN_POSITIVE,
                 max: f64::MAX,
-            });
+            }));
         }
         let net_power = delivered - compressor_powers.iter().sum::<f64>() - self.power_offtake;
         Ok(ShaftBalance {
@@ -83,6 +83,6 @@ impl Shaft {
 
 /// Torque of `power` (W) at `speed` (rad/s, > 0), N m.
 pub fn torque(power: f64, speed: f64) -> GasResult<f64> {
-    check_range("shaft speed, rad/s", speed, f64::MIN_POSITIVE, f64::MAX)?;
+    RangeError::check("shaft speed, rad/s", speed, f64::MIN_POSITIVE, f64::MAX)?;
     Ok(power / speed)
 }

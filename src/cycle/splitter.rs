@@ -7,7 +7,7 @@
 //! of the balance (pyCycle balances it on the mixer static-pressure match).
 
 use super::sizing::{ExitArea, ExitSizing, SizedStation};
-use crate::gas::error::check_range;
+use crate::error::RangeError;
 use crate::gas::{FlowStation, GasResult};
 
 /// Largest accepted bypass ratio.
@@ -43,7 +43,7 @@ impl SplitterSolution {
 
 /// Core and bypass total states for `bypass_ratio`.
 fn split(inlet: &FlowStation, bypass_ratio: f64) -> GasResult<(FlowStation, FlowStation)> {
-    check_range("bypass ratio", bypass_ratio, 0.0, MAX_BYPASS_RATIO)?;
+    RangeError::check("bypass ratio", bypass_ratio, 0.0, MAX_BYPASS_RATIO)?;
     let core_flow = inlet.mass_flow() / (1.0 + bypass_ratio);
     Ok((
         inlet.with_mass_flow(core_flow)?,

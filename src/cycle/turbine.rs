@@ -26,7 +26,7 @@
 use super::bleed::CoolingInflow;
 use super::merge::merged_gas;
 use super::sizing::{ExitArea, ExitSizing, SizedStation};
-use crate::gas::error::check_range;
+use crate::error::RangeError;
 use crate::gas::{FlowStation, GasModel, GasResult};
 
 /// Largest accepted turbine pressure ratio.
@@ -105,13 +105,13 @@ fn run(
     isentropic_efficiency: f64,
     sizing: ExitSizing,
 ) -> GasResult<TurbineSolution> {
-    check_range(
+    RangeError::check(
         "turbine pressure ratio",
         pressure_ratio,
         1.0,
         MAX_PRESSURE_RATIO,
     )?;
-    check_range(
+    RangeError::check(
         "turbine isentropic efficiency",
         isentropic_efficiency,
         0.05,

@@ -19,9 +19,10 @@
 //! through unchanged: apply the burner pressure loss with
 //! [`FlowStation::with_total_pressure`].
 
-use super::error::{check_non_negative, check_range, GasError, GasResult};
+use super::error::{GasError, GasResult};
 use super::model::GasModel;
 use super::station::FlowStation;
+use crate::error::RangeError;
 
 /// A burner: combustion efficiency and the fuel's delivery enthalpy.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -53,13 +54,13 @@ impl Burner {
     }
 
     fn check(&self) -> GasResult<()> {
-        check_range(
+        RangeError::check(
             "combustion efficiency",
             self.combustion_efficiency,
             f64::MIN_POSITIVE,
             1.0,
         )?;
-        check_range(
+        RangeError::check(
             "fuel sensible enthalpy, J/kg",
             self.fuel_sensible_enthalpy,
             -1e6,
@@ -83,19 +84,19 @@ impl Burner {
         fuel_flow: f64,
     ) -> GasResult<FlowStation> {
         self.check()?;
-        check_non_negative("fuel flow, kg/s", fuel_flow)?;
+        RangeError::check_non_negative("fuel flow, kg/s", fuel_flow)?;
         let inlet_far = inlet.fuel_air_ratio();
         let air_flow = inlet.mass_flow() / (1.0 + inlet_far);
         if air_flow <= 0.0 {
             return if fuel_flow == 0.0 {
                 Ok(*inlet)
             } else {
-                Err(GasError::OutOfRange {
+                Err(GasError::OutOfRange(RangeError {
                     quantity: "burner inlet air flow, kg/s",
                     value: air_flow,
                     min: f64::MIN_POSITIVE,
                     max: f64::MAX,
-                })
+                }))
             };
         }
         let exit_far = inlet_far + fuel_flow / air_flow;
@@ -119,7 +120,7 @@ impl Burner {
         self.check()?;
         let inlet_far = inlet.fuel_air_ratio();
         let air_flow = inlet.mass_flow() / (1.0 + inlet_far);
-        check_range(
+        RangeError::check(
             "burner inlet air flow, kg/s",
             air_flow,
             f64::MIN_POSITIVE,
@@ -130,7 +131,7 @@ impl Burner {
         // Per kg of air: h_air + f2 k = (1 + f1) h1 + (f2 - f1) energy.
         let exit_far = ((1.0 + inlet_far) * inlet.total_enthalpy() - inlet_far * energy - h_air)
             / (k - energy);
-        check_range(
+        RangeError::check(
             "fuel-air ratio for the exit temperature",
             exit_far,
             inlet_far,

@@ -23,9 +23,10 @@
 //! For a calorically perfect gas both reduce to the tabulated Rayleigh and Fanno
 //! functions of [`super::perfect`], which the tests check.
 
-use super::error::{check_non_negative, check_range, GasError, GasResult};
+use super::error::{GasError, GasResult};
 use super::solve::{integrate, newton_increasing};
 use super::station::{FlowStation, StaticState, MAX_MACH};
+use crate::error::RangeError;
 
 /// Exit of a constant-area duct.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -38,11 +39,19 @@ pub struct DuctExit {
     pub exit: FlowStation,
 }
 
+/// Lowest duct inlet Mach number of the Rayleigh and Fanno relations (below it a duct
+/// carries all but no flow).
+pub const MIN_DUCT_INLET_MACH: f64 = 1e-4;
 /// Quadrature panels for the Fanno integral.
 const FANNO_PANELS: usize = 4;
 
 fn inlet_state(inlet: &FlowStation, mach: f64) -> GasResult<StaticState> {
-    check_range("duct inlet Mach number", mach, 1e-4, MAX_MACH)?;
+    RangeError::check(
+        "duct inlet Mach number",
+        mach,
+        MIN_DUCT_INLET_MACH,
+        MAX_MACH,
+    )?;
     inlet.static_from_mach(mach)
 }
 
@@ -184,12 +193,12 @@ pub fn rayleigh_choking_heat(inlet: &FlowStation, mach: f64) -> GasResult<f64> {
         BranchEnd::Sonic(u_sonic) => Ok(line.total_enthalpy(u_sonic).0 - inlet.total_enthalpy()),
         BranchEnd::GasRangeLimit(_) => {
             let (min, max) = inlet.gas().temperature_range();
-            Err(GasError::OutOfRange {
+            Err(GasError::OutOfRange(RangeError {
                 quantity: "Rayleigh line peak static temperature on the way to Mach 1, K",
                 value: line.peak_temperature(),
                 min,
                 max,
-            })
+            }))
         }
     }
 }
@@ -206,7 +215,7 @@ pub fn rayleigh_heat_addition(
     mach: f64,
     heat_added: f64,
 ) -> GasResult<DuctExit> {
-    check_non_negative("heat addition, J/kg", heat_added)?;
+    RangeError::check_non_negative("heat addition, J/kg", heat_added)?;
     let state = inlet_state(inlet, mach)?;
     let line = RayleighLine::new(inlet, &state);
     let end = line.branch_end(mach)?;
@@ -227,12 +236,12 @@ pub fn rayleigh_heat_addition(
     let top_total_enthalpy = inlet.gas().h_unchecked(inlet.gas().temperature_range().1);
     let largest_heat_addition = end_heat_addition.min(top_total_enthalpy - inlet.total_enthalpy());
     if heat_added > largest_heat_addition {
-        return Err(GasError::OutOfRange {
+        return Err(GasError::OutOfRange(RangeError {
             quantity: "Rayleigh heat addition, J/kg (exit total temperature beyond the gas range)",
             value: heat_added,
             min: 0.0,
             max: largest_heat_addition,
-        });
+        }));
     }
     let target = inlet.total_enthalpy() + heat_added;
     let u1 = state.velocity;
@@ -311,7 +320,7 @@ pub fn fanno_friction(
     mach: f64,
     friction_parameter: f64,
 ) -> GasResult<DuctExit> {
-    check_non_negative("friction parameter 4fL/D", friction_parameter)?;
+    RangeError::check_non_negative("friction parameter 4fL/D", friction_parameter)?;
     let state = inlet_state(inlet, mach)?;
     let line = FannoLine {
         inlet,

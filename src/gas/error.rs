@@ -4,6 +4,8 @@
 //! output is NaN or infinite. Each variant names the quantity, the offending value and
 //! the limit that was crossed so that a cycle solver can report or step back.
 
+use crate::error::RangeError;
+
 /// Result of a gas-dynamics computation.
 pub type GasResult<T> = Result<T, GasError>;
 
@@ -13,17 +15,8 @@ pub enum GasError {
     /// An input or a computed intermediate lies outside its valid range
     /// (temperatures outside the gas model's range, fuel-air ratio above stoichiometric,
     /// non-positive pressures, NaN inputs, ...).
-    #[error("{quantity} = {value} is outside the valid range [{min}, {max}]")]
-    OutOfRange {
-        /// What the number is, with its unit.
-        quantity: &'static str,
-        /// The offending value.
-        value: f64,
-        /// Lower limit of the valid range.
-        min: f64,
-        /// Upper limit of the valid range.
-        max: f64,
-    },
+    #[error(transparent)]
+    OutOfRange(#[from] RangeError),
     /// The flow deflection exceeds the maximum an attached oblique shock can turn.
     #[error("oblique shock detached: deflection {deflection} rad exceeds the maximum {max_deflection} rad at Mach {mach}")]
     ShockDetached {
@@ -66,42 +59,4 @@ pub enum GasError {
         /// Last residual of the iteration.
         residual: f64,
     },
-}
-
-/// Checks that `value` is finite and within `[min, max]`.
-pub(crate) fn check_range(
-    quantity: &'static str,
-    value: f64,
-    min: f64,
-    max: f64,
-) -> GasResult<f64> {
-    if value >= min && value <= max {
-        Ok(value)
-    } else {
-        Err(GasError::OutOfRange {
-            quantity,
-            value,
-            min,
-            max,
-        })
-    }
-}
-
-/// Checks that `value` is finite and strictly positive.
-pub(crate) fn check_positive(quantity: &'static str, value: f64) -> GasResult<f64> {
-    if value > 0.0 && value < f64::INFINITY {
-        Ok(value)
-    } else {
-        Err(GasError::OutOfRange {
-            quantity,
-            value,
-            min: f64::MIN_POSITIVE,
-            max: f64::MAX,
-        })
-    }
-}
-
-/// Checks that `value` is finite and not negative.
-pub(crate) fn check_non_negative(quantity: &'static str, value: f64) -> GasResult<f64> {
-    check_range(quantity, value, 0.0, f64::MAX)
 }

@@ -9,17 +9,18 @@
 //! quadrature in s = sqrt(T* - T) (which removes the square-root behaviour at M = 1);
 //! M(nu) is the root of nu(T) by safeguarded Newton iteration with the exact derivative.
 
-use super::error::{check_range, GasError, GasResult};
+use super::error::{GasError, GasResult};
 use super::perfect;
 use super::solve::{integrate, newton_increasing};
 use super::station::{FlowStation, StaticState, MAX_MACH};
+use crate::error::RangeError;
 
 /// Quadrature panels for the thermally perfect Prandtl-Meyer integral.
 const PANELS: usize = 4;
 
 /// Prandtl-Meyer angle nu (rad) of a stream of total state `station` at Mach `mach` (>= 1).
 pub fn prandtl_meyer_angle(station: &FlowStation, mach: f64) -> GasResult<f64> {
-    check_range("Mach number", mach, 1.0, MAX_MACH)?;
+    RangeError::check("Mach number", mach, 1.0, MAX_MACH)?;
     match station.gas().constant_gamma() {
         Some(gamma) => perfect::prandtl_meyer_angle(gamma, mach),
         None => numerical_angle(station, station.static_from_mach(mach)?.temperature),
@@ -37,7 +38,7 @@ pub fn mach_from_prandtl_meyer_angle(station: &FlowStation, angle: f64) -> GasRe
 /// Static state after an isentropic expansion fan turns a stream of total state
 /// `upstream` at Mach `mach` (>= 1) by `turning` (rad, >= 0).
 pub fn expansion_fan(upstream: &FlowStation, mach: f64, turning: f64) -> GasResult<StaticState> {
-    check_range(
+    RangeError::check(
         "expansion turning angle, rad",
         turning,
         0.0,
@@ -78,7 +79,7 @@ fn numerical_angle(station: &FlowStation, t: f64) -> GasResult<f64> {
 fn numerical_state(station: &FlowStation, angle: f64) -> GasResult<StaticState> {
     let (t_min, _) = station.gas().temperature_range();
     let largest = numerical_angle(station, t_min)?;
-    check_range("Prandtl-Meyer angle, rad", angle, 0.0, largest)?;
+    RangeError::check("Prandtl-Meyer angle, rad", angle, 0.0, largest)?;
     let t_sonic = station.sonic_state()?.temperature;
     // Increasing in T: angle - nu(T).
     let mut failure = None;

@@ -15,9 +15,10 @@
 //! Aviation Fuel Properties* (CRC Report 635, 2004; ASTM D1655 requires at least
 //! 42.8 MJ/kg).
 
-use super::error::{check_range, GasError, GasResult};
+use super::error::{GasError, GasResult};
 use super::species::{dry_air_mole_fractions, CARBON_MOLAR_MASS, HYDROGEN_MOLAR_MASS};
 use super::thermo::Gas;
+use crate::error::RangeError;
 
 /// A hydrocarbon fuel CH_y described by its hydrogen-to-carbon molar ratio y and its
 /// lower heating value (water as vapour, at 298.15 K).
@@ -37,13 +38,13 @@ impl Fuel {
     /// Fuel CH_y with `hydrogen_carbon_ratio` y in [0, 4] and `lower_heating_value`
     /// in J/kg, (0, 1.5e8].
     pub fn new(hydrogen_carbon_ratio: f64, lower_heating_value: f64) -> GasResult<Fuel> {
-        check_range(
+        RangeError::check(
             "hydrogen-to-carbon molar ratio",
             hydrogen_carbon_ratio,
             0.0,
             4.0,
         )?;
-        check_range("lower heating value, J/kg", lower_heating_value, 1.0, 1.5e8)?;
+        RangeError::check("lower heating value, J/kg", lower_heating_value, 1.0, 1.5e8)?;
         Ok(Fuel {
             hydrogen_carbon_ratio,
             lower_heating_value,
@@ -159,12 +160,12 @@ impl GasModel {
             fuel_air_ratio
         };
         if !(fuel_air_ratio >= 0.0 && fuel_air_ratio <= stoichiometric) {
-            return Err(GasError::OutOfRange {
+            return Err(GasError::OutOfRange(RangeError {
                 quantity: "fuel-air ratio",
                 value: fuel_air_ratio,
                 min: 0.0,
                 max: stoichiometric,
-            });
+            }));
         }
         let products_mass_fraction = self.products_mass_fraction(fuel_air_ratio);
         Ok(self.air.blend(

@@ -19,10 +19,11 @@
 //! drives the difference to zero. Gross thrust
 //! `F = Cfg [W V9 + (p9 - pb) A9]`, thrust coefficient `C_F = [W V9 + (p9 - pb) A9]/(pt A8)`.
 
-use super::error::{check_range, GasError, GasResult};
+use super::error::{GasError, GasResult};
 use super::shock::normal_shock;
 use super::solve::illinois;
 use super::station::{FlowBranch, FlowStation, StaticState};
+use crate::error::RangeError;
 
 /// Relative difference of exit and back pressure below which the nozzle is at design.
 pub const DESIGN_PRESSURE_TOLERANCE: f64 = 1e-6;
@@ -83,9 +84,9 @@ impl Nozzle {
         exit_area: f64,
         gross_thrust_coefficient: f64,
     ) -> GasResult<Nozzle> {
-        super::error::check_positive("nozzle throat area, m^2", throat_area)?;
-        check_range("nozzle exit area, m^2", exit_area, throat_area, f64::MAX)?;
-        check_range(
+        RangeError::check_positive("nozzle throat area, m^2", throat_area)?;
+        RangeError::check("nozzle exit area, m^2", exit_area, throat_area, f64::MAX)?;
+        RangeError::check(
             "gross thrust coefficient",
             gross_thrust_coefficient,
             f64::MIN_POSITIVE,
@@ -115,7 +116,7 @@ impl Nozzle {
     /// `back_pressure` (Pa, from 0 to the inlet total pressure).
     pub fn solve(&self, inlet: &FlowStation, back_pressure: f64) -> GasResult<NozzleSolution> {
         let pt = inlet.total_pressure();
-        check_range("nozzle back pressure, Pa", back_pressure, 0.0, pt)?;
+        RangeError::check("nozzle back pressure, Pa", back_pressure, 0.0, pt)?;
         let (a8, a9) = (self.throat_area, self.exit_area);
         let sonic = inlet.sonic_state()?;
         let choked_flow = inlet.with_mass_flow(sonic.mass_flux * a8)?;

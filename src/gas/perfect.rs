@@ -16,22 +16,23 @@
 //! Angles in radians. These functions serve the calorically perfect [`super::Gas`] and
 //! are the reference the thermally perfect solvers are tested against.
 
-use super::error::{check_range, GasError, GasResult};
+use super::error::{GasError, GasResult};
 use super::solve::newton_increasing;
 use super::station::{FlowBranch, MAX_MACH};
+use crate::error::RangeError;
 use std::f64::consts::FRAC_PI_2;
 
 fn check_gamma(gamma: f64) -> GasResult<f64> {
-    check_range(
+    Ok(RangeError::check(
         "ratio of specific heats gamma",
         gamma,
         1.0 + 1e-6,
         5.0 / 3.0,
-    )
+    )?)
 }
 
 fn check_mach(mach: f64, min: f64) -> GasResult<f64> {
-    check_range("Mach number", mach, min, MAX_MACH)
+    Ok(RangeError::check("Mach number", mach, min, MAX_MACH)?)
 }
 
 /// Static-to-total temperature ratio T/Tt at Mach `mach`.
@@ -99,7 +100,7 @@ pub fn normal_shock(gamma: f64, mach: f64) -> GasResult<NormalShockRatios> {
 pub fn deflection_angle(gamma: f64, mach: f64, wave_angle: f64) -> GasResult<f64> {
     check_gamma(gamma)?;
     check_mach(mach, 1.0)?;
-    check_range(
+    RangeError::check(
         "shock wave angle, rad",
         wave_angle,
         (1.0 / mach).asin(),
@@ -128,7 +129,7 @@ pub fn max_deflection(gamma: f64, mach: f64) -> GasResult<(f64, f64)> {
 /// by `deflection` (rad, >= 0). [`GasError::ShockDetached`] beyond the maximum deflection.
 pub fn oblique_shock_wave_angle(gamma: f64, mach: f64, deflection: f64) -> GasResult<f64> {
     let (theta_max, beta_max) = max_deflection(gamma, mach)?;
-    check_range("flow deflection, rad", deflection, 0.0, FRAC_PI_2)?;
+    RangeError::check("flow deflection, rad", deflection, 0.0, FRAC_PI_2)?;
     if deflection > theta_max {
         return Err(GasError::ShockDetached {
             mach,
@@ -170,7 +171,7 @@ pub fn prandtl_meyer_angle(gamma: f64, mach: f64) -> GasResult<f64> {
 /// Mach number with Prandtl-Meyer angle `angle` (rad), by safeguarded Newton iteration.
 pub fn mach_from_prandtl_meyer_angle(gamma: f64, angle: f64) -> GasResult<f64> {
     let largest = prandtl_meyer_angle(gamma, MAX_MACH)?;
-    check_range("Prandtl-Meyer angle, rad", angle, 0.0, largest)?;
+    RangeError::check("Prandtl-Meyer angle, rad", angle, 0.0, largest)?;
     newton_increasing(
         "Mach number from Prandtl-Meyer angle",
         |mach| {
@@ -266,7 +267,7 @@ pub fn mach_from_rayleigh_total_temperature_ratio(
         FlowBranch::Subsonic => f64::MIN_POSITIVE,
         FlowBranch::Supersonic => supersonic_limit,
     };
-    check_range("Rayleigh total temperature ratio Tt/Tt*", ratio, min, 1.0)?;
+    RangeError::check("Rayleigh total temperature ratio Tt/Tt*", ratio, min, 1.0)?;
     // r (1 + g x)^2 = 2 (g+1) x (1 + (g-1) x / 2) in x = M^2; stable quadratic roots.
     let a = ratio * g * g - (g * g - 1.0);
     let b = 2.0 * (ratio * g - (g + 1.0));
@@ -301,7 +302,7 @@ pub fn mach_from_fanno_friction(
     match branch {
         FlowBranch::Subsonic => {
             let lowest_mach = 1e-6;
-            check_range(
+            RangeError::check(
                 "friction parameter 4fL*/D",
                 friction_parameter,
                 0.0,
@@ -317,7 +318,7 @@ pub fn mach_from_fanno_friction(
             )
         }
         FlowBranch::Supersonic => {
-            check_range(
+            RangeError::check(
                 "friction parameter 4fL*/D",
                 friction_parameter,
                 0.0,

@@ -20,11 +20,12 @@
 //! shock solves theta(beta) = beta - atan(eps(beta) tan beta) for the weak wave angle on
 //! the rising branch between the Mach angle and the angle of maximum deflection.
 
-use super::error::{check_range, GasError, GasResult};
+use super::error::{GasError, GasResult};
 use super::perfect;
 use super::solve::{golden_maximum, illinois, newton_increasing};
 use super::station::{FlowStation, StaticState};
 use super::thermo::Gas;
+use crate::error::RangeError;
 use std::f64::consts::FRAC_PI_2;
 
 /// State on both sides of a shock.
@@ -64,7 +65,7 @@ struct NormalJump {
 
 /// Normal shock of a stream of total state `upstream` at Mach `mach` (>= 1).
 pub fn normal_shock(upstream: &FlowStation, mach: f64) -> GasResult<ShockSolution> {
-    check_range(
+    RangeError::check(
         "upstream Mach number of a normal shock",
         mach,
         1.0,
@@ -83,13 +84,13 @@ pub fn oblique_shock(
     mach: f64,
     deflection: f64,
 ) -> GasResult<ShockSolution> {
-    check_range(
+    RangeError::check(
         "upstream Mach number of an oblique shock",
         mach,
         1.0,
         super::station::MAX_MACH,
     )?;
-    check_range("flow deflection, rad", deflection, 0.0, FRAC_PI_2)?;
+    RangeError::check("flow deflection, rad", deflection, 0.0, FRAC_PI_2)?;
     let before = upstream.static_from_mach(mach)?;
     let gas = upstream.gas();
     let wave_angle = match gas.constant_gamma() {
@@ -104,7 +105,7 @@ pub fn oblique_shock(
 /// Maximum deflection of an attached oblique shock for a stream of total state
 /// `upstream` at Mach `mach` (>= 1).
 pub fn max_deflection(upstream: &FlowStation, mach: f64) -> GasResult<MaxDeflection> {
-    check_range(
+    RangeError::check(
         "upstream Mach number of an oblique shock",
         mach,
         1.0,

@@ -15,9 +15,11 @@
 //! the same code serves both models (the Newton iterations then converge in one step
 //! for T(M)).
 
-use super::error::{check_non_negative, check_positive, check_range, GasError, GasResult};
+use super::error::{GasError, GasResult};
 use super::solve::newton_increasing;
 use super::thermo::Gas;
+use crate::error::RangeError;
+use serde::{Deserialize, Serialize};
 
 /// Highest Mach number accepted for a static state.
 pub const MAX_MACH: f64 = 30.0;
@@ -55,11 +57,11 @@ impl StaticState {
     /// Flow area that passes `mass_flow` (kg/s) at this state, m^2. An error for a
     /// stream at rest (zero mass flux) carrying flow.
     pub fn flow_area(&self, mass_flow: f64) -> GasResult<f64> {
-        check_non_negative("mass flow, kg/s", mass_flow)?;
+        RangeError::check_non_negative("mass flow, kg/s", mass_flow)?;
         if mass_flow == 0.0 {
             return Ok(0.0);
         }
-        check_positive("mass flux, kg/(s m^2)", self.mass_flux)?;
+        RangeError::check_positive("mass flux, kg/(s m^2)", self.mass_flux)?;
         Ok(mass_flow / self.mass_flux)
     }
 }
@@ -67,7 +69,9 @@ impl StaticState {
 /// Total state of a stream: gas (composition and model), mass flow, total pressure,
 /// total temperature and enthalpy. `Copy`; the constructors validate every field, so a
 /// `FlowStation` always holds a physical state.
-#[derive(Debug, Clone, Copy, PartialEq)]
+// Serialized with the engine's FMU state (the held turbofan exhaust); a state is only
+// restored from what this crate serialized, so the fields are those a constructor checked.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct FlowStation {
     gas: Gas,
     mass_flow: f64,
@@ -85,8 +89,8 @@ impl FlowStation {
         total_pressure: f64,
         total_temperature: f64,
     ) -> GasResult<FlowStation> {
-        check_non_negative("mass flow, kg/s", mass_flow)?;
-        check_positive("total pressure, Pa", total_pressure)?;
+        RangeError::check_non_negative("mass flow, kg/s", mass_flow)?;
+        RangeError::check_positive("total pressure, Pa", total_pressure)?;
         gas.check_temperature("total temperature, K", total_temperature)?;
         Ok(FlowStation {
             gas,
@@ -118,8 +122,8 @@ impl FlowStation {
         static_temperature: f64,
         mach: f64,
     ) -> GasResult<FlowStation> {
-        check_positive("static pressure, Pa", static_pressure)?;
-        check_range("Mach number", mach, 0.0, MAX_MACH)?;
+        RangeError::check_positive("static pressure, Pa", static_pressure)?;
+        RangeError::check("Mach number", mach, 0.0, MAX_MACH)?;
         let velocity = mach * gas.speed_of_sound(static_temperature)?;
         let total_enthalpy = gas.h_unchecked(static_temperature) + 0.5 * velocity * velocity;
         let total_temperature = gas.temperature_from_enthalpy(total_enthalpy)?;
@@ -130,13 +134,13 @@ impl FlowStation {
 
     /// The same stream with another mass flow (kg/s).
     pub fn with_mass_flow(&self, mass_flow: f64) -> GasResult<FlowStation> {
-        check_non_negative("mass flow, kg/s", mass_flow)?;
+        RangeError::check_non_negative("mass flow, kg/s", mass_flow)?;
         Ok(FlowStation { mass_flow, ..*self })
     }
 
     /// The same stream with another total pressure (Pa), e.g. after a pressure loss.
     pub fn with_total_pressure(&self, total_pressure: f64) -> GasResult<FlowStation> {
-        check_positive("total pressure, Pa", total_pressure)?;
+        RangeError::check_positive("total pressure, Pa", total_pressure)?;
         Ok(FlowStation {
             total_pressure,
             ..*self
@@ -197,7 +201,7 @@ impl FlowStation {
     /// stream's isentrope.
     pub fn static_from_temperature(&self, t: f64) -> GasResult<StaticState> {
         self.gas.check_temperature("static temperature, K", t)?;
-        check_range("static temperature, K", t, 0.0, self.total_temperature)?;
+        RangeError::check("static temperature, K", t, 0.0, self.total_temperature)?;
         Ok(self.static_state_unchecked(t))
     }
 
@@ -224,12 +228,12 @@ impl FlowStation {
         if residual(t_min).0 > 0.0 {
             // Static temperature would fall below the gas model's range.
             let state = self.static_state_unchecked(t_min);
-            return Err(GasError::OutOfRange {
+            return Err(GasError::OutOfRange(RangeError {
                 quantity: "Mach number (static temperature below the gas range)",
                 value: mach,
                 min: 0.0,
                 max: state.mach,
-            });
+            }));
         }
         newton_increasing(
             "static temperature from Mach number",
@@ -242,7 +246,7 @@ impl FlowStation {
 
     /// Static state at Mach number `mach` (0 to [`MAX_MACH`]).
     pub fn static_from_mach(&self, mach: f64) -> GasResult<StaticState> {
-        check_range("Mach number", mach, 0.0, MAX_MACH)?;
+        RangeError::check("Mach number", mach, 0.0, MAX_MACH)?;
         if mach == 0.0 {
             return Ok(self.static_state_unchecked(self.total_temperature));
         }
@@ -267,7 +271,7 @@ impl FlowStation {
 
     /// Critical area ratio A/A* at Mach `mach` (> 0).
     pub fn area_ratio(&self, mach: f64) -> GasResult<f64> {
-        check_range("Mach number", mach, f64::MIN_POSITIVE, MAX_MACH)?;
+        RangeError::check("Mach number", mach, f64::MIN_POSITIVE, MAX_MACH)?;
         let sonic = self.sonic_state()?;
         Ok(sonic.mass_flux / self.static_from_mach(mach)?.mass_flux)
     }
@@ -275,7 +279,7 @@ impl FlowStation {
     /// Static state at static pressure `pressure` (Pa), from 0 (exclusive) to the
     /// total pressure.
     pub fn static_from_pressure(&self, pressure: f64) -> GasResult<StaticState> {
-        check_range(
+        RangeError::check(
             "static pressure, Pa",
             pressure,
             f64::MIN_POSITIVE,
@@ -292,17 +296,17 @@ impl FlowStation {
     /// [`GasError::AreaBelowChoked`]; an area within 1e-12 relative of it gives the
     /// sonic state.
     pub fn static_from_area(&self, area: f64, branch: FlowBranch) -> GasResult<StaticState> {
-        check_positive("flow area, m^2", area)?;
+        RangeError::check_positive("flow area, m^2", area)?;
         let sonic = self.sonic_state()?;
         if self.mass_flow == 0.0 {
             return match branch {
                 FlowBranch::Subsonic => self.static_from_mach(0.0),
-                FlowBranch::Supersonic => Err(GasError::OutOfRange {
+                FlowBranch::Supersonic => Err(GasError::OutOfRange(RangeError {
                     quantity: "mass flow of a supersonic stream, kg/s",
                     value: 0.0,
                     min: f64::MIN_POSITIVE,
                     max: f64::MAX,
-                }),
+                })),
             };
         }
         let target = self.mass_flow / area;
@@ -339,13 +343,13 @@ impl FlowStation {
                 let (t_min, _) = gas.temperature_range();
                 let lowest = self.static_state_unchecked(t_min);
                 if lowest.mass_flux > target {
-                    return Err(GasError::OutOfRange {
+                    return Err(GasError::OutOfRange(RangeError {
                         quantity:
                             "supersonic flow area, m^2 (static temperature below the gas range)",
                         value: area,
                         min: choked_area,
                         max: self.mass_flow / lowest.mass_flux,
-                    });
+                    }));
                 }
                 newton_increasing(
                     "supersonic static temperature from area",

@@ -30,11 +30,13 @@
 //! continuous there; this keeps h(T) and s0(T) strictly increasing, which the inverses
 //! rely on.
 
-use super::error::{check_range, GasError, GasResult};
+use super::error::{GasError, GasResult};
 use super::solve::newton_with_exit;
 use super::species::{
     Species, MID_TEMPERATURE, POLYNOMIAL_MIN_TEMPERATURE, UNIVERSAL_GAS_CONSTANT,
 };
+use crate::error::RangeError;
+use serde::{Deserialize, Serialize};
 
 /// Reference temperature of the sensible enthalpy, K.
 pub const REFERENCE_TEMPERATURE: f64 = 298.15;
@@ -62,19 +64,19 @@ pub enum GasKind {
 /// Thermodynamic properties of one gas of fixed composition (air or frozen
 /// combustion products at one fuel-air ratio). `Copy`, about 200 bytes; all property
 /// calls are allocation-free.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Gas {
     thermo: Thermo,
     fuel_air_ratio: f64,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 enum Thermo {
     CaloricallyPerfect(ConstantCp),
     ThermallyPerfect(Polynomials),
 }
 
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 struct ConstantCp {
     cp: f64,
     gamma: f64,
@@ -84,7 +86,7 @@ struct ConstantCp {
 /// Mass-specific NASA coefficients of a mixture: a_i multiplied by R (J/(kg K)), a6
 /// shifted to the sensible-enthalpy reference, plus the constant-cp extension below
 /// 200 K and the property values at the range limits.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 struct Polynomials {
     gas_constant: f64,
     low: [f64; 7],
@@ -254,8 +256,8 @@ fn continuous_sensible(species: &Species) -> ([f64; 7], [f64; 7]) {
 impl Gas {
     /// Calorically perfect gas with constant `cp` (J/(kg K)) and `gamma`; R = cp (gamma-1)/gamma.
     pub fn calorically_perfect(cp: f64, gamma: f64) -> GasResult<Gas> {
-        check_range("cp, J/(kg K)", cp, 1.0, 1e6)?;
-        check_range(
+        RangeError::check("cp, J/(kg K)", cp, 1.0, 1e6)?;
+        RangeError::check(
             "ratio of specific heats gamma",
             gamma,
             1.0 + 1e-6,
@@ -357,7 +359,7 @@ impl Gas {
     /// Checks a temperature against the valid range; `quantity` names it in the error.
     pub fn check_temperature(&self, quantity: &'static str, t: f64) -> GasResult<f64> {
         let (min, max) = self.temperature_range();
-        check_range(quantity, t, min, max)
+        Ok(RangeError::check(quantity, t, min, max)?)
     }
 
     /// Specific heat at constant pressure cp(T), J/(kg K).
@@ -424,22 +426,24 @@ impl Gas {
 
     fn enthalpy_range_error(&self, h: f64) -> GasError {
         let (lo, hi) = self.temperature_range();
-        GasError::OutOfRange {
+        GasError::OutOfRange(RangeError {
             quantity: "sensible enthalpy, J/kg",
             value: h,
             min: self.h_unchecked(lo),
             max: self.h_unchecked(hi),
-        }
+        })
     }
 
     /// Temperature with entropy function `s0` (J/(kg K)), by safeguarded Newton iteration.
     pub fn temperature_from_entropy_function(&self, s0: f64) -> GasResult<f64> {
         let (lo, hi) = self.temperature_range();
-        let range_error = || GasError::OutOfRange {
-            quantity: "entropy function, J/(kg K)",
-            value: s0,
-            min: self.s0_unchecked(lo),
-            max: self.s0_unchecked(hi),
+        let range_error = || {
+            GasError::OutOfRange(RangeError {
+                quantity: "entropy function, J/(kg K)",
+                value: s0,
+                min: self.s0_unchecked(lo),
+                max: self.s0_unchecked(hi),
+            })
         };
         match &self.thermo {
             Thermo::CaloricallyPerfect(c) => {
@@ -473,7 +477,7 @@ impl Gas {
     /// Temperature reached isentropically from `t1` when the pressure changes by the
     /// factor `pressure_ratio = p2/p1`: s0(T2) = s0(T1) + R ln(p2/p1).
     pub fn isentropic_temperature(&self, t1: f64, pressure_ratio: f64) -> GasResult<f64> {
-        super::error::check_positive("pressure ratio", pressure_ratio)?;
+        RangeError::check_positive("pressure ratio", pressure_ratio)?;
         let s1 = self.entropy_function(t1)?;
         self.temperature_from_entropy_function(s1 + self.gas_constant() * pressure_ratio.ln())
     }

@@ -25,6 +25,7 @@
 //! stream tube); downstream of a subsonic zone the remaining turning is lossless.
 
 use super::InletError;
+use crate::error::RangeError;
 use crate::gas::shock::{normal_shock, oblique_shock};
 use crate::gas::solve::golden_maximum;
 use crate::gas::{FlowStation, GasError, GasResult, StaticState};
@@ -256,12 +257,13 @@ pub fn equal_strength_design(
     mach: f64,
 ) -> Result<EqualStrengthDesign, InletError> {
     if !(mach > 1.0 && mach <= super::MAX_FLIGHT_MACH) {
-        return Err(InletError::OutOfRange {
+        return Err(RangeError {
             quantity: "equal-strength design Mach number",
             value: mach,
             min: 1.0,
             max: super::MAX_FLIGHT_MACH,
-        });
+        }
+        .into());
     }
     let upper = largest_feasible_normal_mach(free_stream, mach)?;
     let (normal_mach, _) = golden_maximum(
@@ -271,7 +273,7 @@ pub fn equal_strength_design(
         NORMAL_MACH_TOLERANCE,
     )?;
     let (deflections, _) =
-        equal_strength_chain(free_stream, mach, normal_mach)?.ok_or(InletError::OutOfRange {
+        equal_strength_chain(free_stream, mach, normal_mach)?.ok_or(RangeError {
             quantity: "equal-strength normal Mach number",
             value: normal_mach,
             min: 1.0,

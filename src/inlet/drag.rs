@@ -42,6 +42,7 @@
 //!   total pressure not above p0) loses all its ram momentum, `D = W V0`.
 
 use super::{Inlet, InletError, InletSolution, COWL_SHOCK};
+use crate::error::RangeError;
 use crate::gas::shock::normal_shock;
 use crate::gas::{FlowBranch, FlowStation, GasError, StaticState};
 
@@ -99,7 +100,7 @@ pub fn lip_suction_factor(mach: f64) -> f64 {
 /// Spillage drag of `solution`, an operating point of `inlet`.
 pub fn spillage_drag(inlet: &Inlet, solution: &InletSolution) -> Result<SpillageDrag, InletError> {
     let capture_area = inlet.parameters().capture_area;
-    let p0 = solution.flight.static_pressure;
+    let p0 = solution.flight.ambient.pressure;
     let system = &solution.shock_system;
     let trace = &solution.capture;
     let supersonic_additive_drag: f64 = (1..=trace.lip_zone)
@@ -162,8 +163,8 @@ fn overboard_dump_drag(
     plenum_total_pressure: f64,
     exit_angle: f64,
 ) -> Result<f64, InletError> {
-    super::check_range("dumped mass flow, kg/s", mass_flow, 0.0, 1e5)?;
-    super::check_range(
+    RangeError::check("dumped mass flow, kg/s", mass_flow, 0.0, 1e5)?;
+    RangeError::check(
         "exit angle, rad",
         exit_angle,
         0.0,

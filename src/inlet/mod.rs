@@ -59,6 +59,8 @@ pub use design::{
 pub use geometry::{CaptureTrace, RampGeometry, RAMP_SHOCKS};
 
 use crate::atmosphere::{at_geometric_altitude, AtmosphereError};
+use crate::error::RangeError;
+use crate::flight::FlightState;
 use crate::gas::{FlowBranch, FlowStation, GasError, GasModel, StaticState};
 
 /// Highest flight Mach number accepted.
@@ -80,77 +82,8 @@ pub enum InletError {
     #[error(transparent)]
     Atmosphere(#[from] AtmosphereError),
     /// An input lies outside its valid range.
-    #[error("{quantity} = {value} is outside the valid range [{min}, {max}]")]
-    OutOfRange {
-        /// What the number is, with its unit.
-        quantity: &'static str,
-        /// The offending value.
-        value: f64,
-        /// Lower limit.
-        min: f64,
-        /// Upper limit.
-        max: f64,
-    },
-}
-
-/// Checks that `value` lies in `[min, max]` (NaN fails).
-pub(crate) fn check_range(
-    quantity: &'static str,
-    value: f64,
-    min: f64,
-    max: f64,
-) -> Result<f64, InletError> {
-    if value >= min && value <= max {
-        Ok(value)
-    } else {
-        Err(InletError::OutOfRange {
-            quantity,
-            value,
-            min,
-            max,
-        })
-    }
-}
-
-/// Free-stream state (station 0).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct FlightCondition {
-    /// Flight Mach number.
-    pub mach: f64,
-    /// Static temperature, K.
-    pub static_temperature: f64,
-    /// Static pressure, Pa.
-    pub static_pressure: f64,
-}
-
-impl FlightCondition {
-    /// Flight at Mach `mach` (0 to [`MAX_FLIGHT_MACH`]) in air of static temperature
-    /// `static_temperature` (K) and static pressure `static_pressure` (Pa).
-    pub fn new(
-        mach: f64,
-        static_temperature: f64,
-        static_pressure: f64,
-    ) -> Result<FlightCondition, InletError> {
-        check_range("flight Mach number", mach, 0.0, MAX_FLIGHT_MACH)?;
-        check_range("static temperature, K", static_temperature, 1.0, 1e4)?;
-        check_range("static pressure, Pa", static_pressure, 1e-3, 1e7)?;
-        Ok(FlightCondition {
-            mach,
-            static_temperature,
-            static_pressure,
-        })
-    }
-
-    /// Flight at Mach `mach` at geometric altitude `altitude` (m) of the U.S. Standard
-    /// Atmosphere 1976 with the temperature offset `temperature_offset` (K).
-    pub fn at_altitude(
-        mach: f64,
-        altitude: f64,
-        temperature_offset: f64,
-    ) -> Result<FlightCondition, InletError> {
-        let air = at_geometric_altitude(altitude, temperature_offset)?;
-        FlightCondition::new(mach, air.temperature, air.pressure)
-    }
+    #[error(transparent)]
+    OutOfRange(#[from] RangeError),
 }
 
 /// What the engines behind the inlet ask for.
@@ -234,7 +167,7 @@ pub struct Throat {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct InletSolution {
     /// Free-stream condition.
-    pub flight: FlightCondition,
+    pub flight: FlightState,
     /// Free-stream total state carrying the captured flow.
     pub free_stream: FlowStation,
     /// Free-stream static state.
@@ -318,34 +251,34 @@ impl Inlet {
     /// [`GasModel::thermally_perfect_jet_a`]) and builds its schedule.
     pub fn new(gas_model: GasModel, parameters: InletParameters) -> Result<Inlet, InletError> {
         let p = &parameters;
-        check_range("capture area, m^2", p.capture_area, 1e-6, 1e4)?;
-        check_range(
+        RangeError::check("capture area, m^2", p.capture_area, 1e-6, 1e4)?;
+        RangeError::check(
             "subsonic-diffuser recovery",
             p.subsonic_diffuser_recovery,
             0.5,
             1.0,
         )?;
-        check_range(
+        RangeError::check(
             "bleed fraction per Mach number",
             p.bleed_fraction_per_mach,
             0.0,
             0.2,
         )?;
-        check_range("maximum bleed fraction", p.max_bleed_fraction, 0.0, 0.3)?;
-        check_range("bypass capacity", p.bypass_capacity, 0.0, 0.5)?;
-        check_range(
+        RangeError::check("maximum bleed fraction", p.max_bleed_fraction, 0.0, 0.3)?;
+        RangeError::check("bypass capacity", p.bypass_capacity, 0.0, 0.5)?;
+        RangeError::check(
             "schedule start Mach number",
             p.schedule_start_mach,
             1.1,
             3.0,
         )?;
-        check_range(
+        RangeError::check(
             "design Mach number",
             p.design_mach,
             p.schedule_start_mach,
             MAX_FLIGHT_MACH,
         )?;
-        check_range("schedule Mach step", p.schedule_mach_step, 0.05, 1.0)?;
+        RangeError::check("schedule Mach step", p.schedule_mach_step, 0.05, 1.0)?;
         let design = equal_strength_design(
             &design_free_stream(&gas_model, p, p.design_mach)?,
             p.design_mach,
@@ -433,24 +366,28 @@ impl Inlet {
     /// Solves the inlet at `flight` for the engines' `demand`.
     pub fn solve(
         &self,
-        flight: &FlightCondition,
+        flight: &FlightState,
         demand: EngineDemand,
     ) -> Result<InletSolution, InletError> {
-        let flight = FlightCondition::new(
-            flight.mach,
-            flight.static_temperature,
-            flight.static_pressure,
+        let flight = *flight;
+        RangeError::check("flight Mach number", flight.mach, 0.0, MAX_FLIGHT_MACH)?;
+        RangeError::check(
+            "static temperature, K",
+            flight.ambient.temperature,
+            1.0,
+            1e4,
         )?;
+        RangeError::check("static pressure, Pa", flight.ambient.pressure, 1e-3, 1e7)?;
         if let EngineDemand::CorrectedFlow(corrected) = demand {
-            check_range("engine corrected-flow demand, kg/s", corrected, 0.0, 1e5)?;
+            RangeError::check("engine corrected-flow demand, kg/s", corrected, 0.0, 1e5)?;
         }
         let p = &self.parameters;
         let mach = flight.mach;
         let unit_stream = FlowStation::from_static(
             self.gas_model.air(),
             1.0,
-            flight.static_pressure,
-            flight.static_temperature,
+            flight.ambient.pressure,
+            flight.ambient.temperature,
             mach,
         )?;
         let free_stream_static = unit_stream.static_from_mach(mach)?;

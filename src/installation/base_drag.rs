@@ -20,7 +20,8 @@
 //! is an assumption (no jet-entrainment effect on the base pressure is modelled, so the
 //! drag is not reduced by an under-expanded jet).
 
-use super::{check_range, InstallationError};
+use super::InstallationError;
+use crate::error::RangeError;
 use crate::inlet::InletSolution;
 
 /// Base drag coefficient against flight Mach number (Fleeman 2006), with its vacuum bound.
@@ -82,8 +83,8 @@ pub fn nozzle_base_drag(
     reference_area: f64,
     nozzle_exit_area: f64,
 ) -> Result<BaseDrag, InstallationError> {
-    check_range("nozzle base reference area, m^2", reference_area, 0.0, 1e4)?;
-    check_range("nozzle exit area, m^2", nozzle_exit_area, 0.0, 1e4)?;
+    RangeError::check("nozzle base reference area, m^2", reference_area, 0.0, 1e4)?;
+    RangeError::check("nozzle exit area, m^2", nozzle_exit_area, 0.0, 1e4)?;
     let free = &solution.free_stream_static;
     let gamma = solution.free_stream.gas().gamma(free.temperature)?;
     let dynamic_pressure = 0.5 * free.density * free.velocity * free.velocity;

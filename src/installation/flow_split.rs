@@ -17,7 +17,8 @@
 //! on `W_bypass + W_dump`. The valve position is a parameter here; its rate limit
 //! belongs to the engine model.
 
-use super::{check_range, InstallationError};
+use super::InstallationError;
+use crate::error::RangeError;
 use crate::gas::FlowStation;
 use crate::inlet::drag::bypass_drag;
 use crate::inlet::InletSolution;
@@ -36,7 +37,7 @@ impl DuctAcceptance {
         match self {
             DuctAcceptance::TakesAll => Ok(offered),
             DuctAcceptance::UpTo(capacity) => {
-                check_range("engine duct flow capacity, kg/s", capacity, 0.0, 1e5)?;
+                RangeError::check("engine duct flow capacity, kg/s", capacity, 0.0, 1e5)?;
                 Ok(offered.min(capacity))
             }
         }
@@ -82,7 +83,7 @@ pub fn split_engine_flow(
     turbofan: DuctAcceptance,
     ramjet: DuctAcceptance,
 ) -> Result<FlowSplit, InstallationError> {
-    check_range("air valve position", air_valve_position, 0.0, 1.0)?;
+    RangeError::check("air valve position", air_valve_position, 0.0, 1.0)?;
     let engine_flow = solution.engine_flow;
     let turbofan_offered_flow = (1.0 - air_valve_position) * engine_flow;
     let ramjet_offered_flow = engine_flow - turbofan_offered_flow;

@@ -23,6 +23,8 @@ pub use ramjet_mode::{
 pub use shared_nozzle::{NozzleStream, SharedNozzle, SharedNozzleParameters, SharedNozzleSolution};
 
 use crate::atmosphere::AtmosphereError;
+use crate::error::RangeError;
+use crate::flight::FlightError;
 use crate::gas::GasError;
 use crate::inlet::InletError;
 use crate::ramjet::RamjetError;
@@ -43,37 +45,18 @@ pub enum InstallationError {
     #[error(transparent)]
     Atmosphere(#[from] AtmosphereError),
     /// An input lies outside its valid range.
-    #[error("{quantity} = {value} is outside the valid range [{min}, {max}]")]
-    OutOfRange {
-        /// What the number is, with its unit.
-        quantity: &'static str,
-        /// The offending value.
-        value: f64,
-        /// Lower limit.
-        min: f64,
-        /// Upper limit.
-        max: f64,
-    },
+    #[error(transparent)]
+    OutOfRange(#[from] RangeError),
     /// Neither stream carries flow into the shared nozzle.
     #[error("no flow enters the shared nozzle")]
     NoNozzleFlow,
 }
 
-/// Checks that `value` lies in `[min, max]` (false for NaN).
-pub(crate) fn check_range(
-    quantity: &'static str,
-    value: f64,
-    min: f64,
-    max: f64,
-) -> Result<f64, InstallationError> {
-    if value >= min && value <= max {
-        Ok(value)
-    } else {
-        Err(InstallationError::OutOfRange {
-            quantity,
-            value,
-            min,
-            max,
-        })
+impl From<FlightError> for InstallationError {
+    fn from(error: FlightError) -> InstallationError {
+        match error {
+            FlightError::Atmosphere(error) => error.into(),
+            FlightError::Gas(error) => error.into(),
+        }
     }
 }

@@ -12,7 +12,8 @@
 //! the specific impulse also needs fuel (`None` without it, when `SFC_ins = 0`); a
 //! quotient that would overflow is `None` too.
 
-use super::{check_range, InstallationError};
+use super::InstallationError;
+use crate::error::RangeError;
 use crate::ramjet::STANDARD_GRAVITY;
 
 /// Seconds per hour, for SFC in kg/(N h).
@@ -67,16 +68,16 @@ pub fn installed_performance(
     fuel_flow: f64,
 ) -> Result<InstalledPerformance, InstallationError> {
     const LIMIT: f64 = 1e9;
-    check_range("net thrust, N", net_thrust, -LIMIT, LIMIT)?;
+    RangeError::check("net thrust, N", net_thrust, -LIMIT, LIMIT)?;
     for (quantity, drag) in [
         ("spillage drag, N", drags.spillage),
         ("bleed drag, N", drags.bleed),
         ("bypass drag, N", drags.bypass),
         ("base drag, N", drags.base),
     ] {
-        check_range(quantity, drag, -LIMIT, LIMIT)?;
+        RangeError::check(quantity, drag, -LIMIT, LIMIT)?;
     }
-    check_range("fuel flow, kg/s", fuel_flow, 0.0, 1e5)?;
+    RangeError::check("fuel flow, kg/s", fuel_flow, 0.0, 1e5)?;
     let total_drag = drags.total();
     let installed_thrust = net_thrust - total_drag;
     let positive = installed_thrust > 0.0;

@@ -22,48 +22,49 @@ use super::performance::{installed_performance, InstallationDrags, InstalledPerf
 use super::shared_nozzle::{
     NozzleStream, SharedNozzle, SharedNozzleParameters, SharedNozzleSolution,
 };
-use super::{check_range, InstallationError};
-use crate::atmosphere::at_geometric_altitude;
+use super::InstallationError;
+use crate::atmosphere::{at_geometric_altitude, HEAT_CAPACITY_RATIO};
+use crate::error::RangeError;
+use crate::flight::FlightState;
 use crate::gas::GasModel;
 use crate::inlet::drag::{
     bleed_drag, spillage_drag, DEFAULT_BLEED_EXIT_ANGLE, DEFAULT_BYPASS_EXIT_ANGLE,
 };
-use crate::inlet::{EngineDemand, FlightCondition, Inlet, InletSolution};
+use crate::inlet::{EngineDemand, Inlet, InletSolution};
 use crate::ramjet::{Ramjet, RamjetError, RamjetParameters, RamjetSolution};
 
-/// Ratio of specific heats of the free stream for the dynamic pressure of the path.
-const FREE_STREAM_GAMMA: f64 = 1.4;
 /// Highest altitude searched for the constant-q path, m.
 const PATH_CEILING: f64 = 80_000.0;
 /// Default dynamic pressure of the climb path, Pa.
 pub const DEFAULT_DYNAMIC_PRESSURE: f64 = 50_000.0;
 
 /// Geometric altitude (m) where flight at Mach `mach` has dynamic pressure
-/// `dynamic_pressure` (Pa); 0 (sea level) where that needs more than sea-level pressure.
+/// `dynamic_pressure` (Pa) on the standard day; 0 (sea level) where that needs more than
+/// sea-level pressure. The path ends at [`PATH_CEILING`]. Solved by bisection to 1e-6 m
+/// (the recorded climb of tests/tbcc_regression.rs follows this path to 1e-9; the Newton
+/// solve of [`crate::atmosphere::constant_q_point`] moves it by 5e-9).
 pub fn constant_dynamic_pressure_altitude(
     mach: f64,
     dynamic_pressure: f64,
 ) -> Result<f64, InstallationError> {
-    check_range(
+    RangeError::check(
         "flight Mach number",
         mach,
         0.0,
         crate::inlet::MAX_FLIGHT_MACH,
     )?;
-    check_range("dynamic pressure, Pa", dynamic_pressure, 1.0, 1e6)?;
-    let pressure = 2.0 * dynamic_pressure / (FREE_STREAM_GAMMA * mach * mach);
+    RangeError::check("dynamic pressure, Pa", dynamic_pressure, 1.0, 1e6)?;
+    let pressure = 2.0 * dynamic_pressure / (HEAT_CAPACITY_RATIO * mach * mach);
     let pressure_at = |z: f64| at_geometric_altitude(z, 0.0).map(|a| a.pressure);
     if pressure >= pressure_at(0.0)? {
         return Ok(0.0);
     }
-    if pressure < pressure_at(PATH_CEILING)? {
-        return Err(InstallationError::OutOfRange {
-            quantity: "static pressure of the constant-q path, Pa",
-            value: pressure,
-            min: pressure_at(PATH_CEILING)?,
-            max: pressure_at(0.0)?,
-        });
-    }
+    RangeError::check(
+        "static pressure of the constant-q path, Pa",
+        pressure,
+        pressure_at(PATH_CEILING)?,
+        pressure_at(0.0)?,
+    )?;
     let (mut low, mut high) = (0.0, PATH_CEILING);
     while high - low > 1e-6 {
         let middle = 0.5 * (low + high);
@@ -185,7 +186,7 @@ impl InstalledRamjetMode {
         let inlet = Inlet::default_thermally_perfect()?;
         let altitude = constant_dynamic_pressure_altitude(SIZING_MACH, DEFAULT_DYNAMIC_PRESSURE)?;
         let sizing = inlet.solve(
-            &FlightCondition::at_altitude(SIZING_MACH, altitude, 0.0)?,
+            &FlightState::new(SIZING_MACH, altitude, 0.0)?,
             EngineDemand::Critical,
         )?;
         let (ramjet, shared_nozzle) =
@@ -202,7 +203,7 @@ impl InstalledRamjetMode {
 
     /// The row at flight Mach `mach` and geometric altitude `altitude` (m).
     pub fn solve(&self, mach: f64, altitude: f64) -> Result<InstalledRow, InstallationError> {
-        let flight = FlightCondition::at_altitude(mach, altitude, 0.0)?;
+        let flight = FlightState::new(mach, altitude, 0.0)?;
         let inlet = self.inlet.solve(&flight, EngineDemand::Critical)?;
         let spillage = spillage_drag(&self.inlet, &inlet)?.drag;
         let bleed = bleed_drag(&inlet, DEFAULT_BLEED_EXIT_ANGLE)?;
@@ -257,7 +258,7 @@ impl InstalledRamjetMode {
         inlet_drags: InstallationDrags,
     ) -> Result<RamjetMode, InstallationError> {
         let free = &inlet.free_stream_static;
-        let ambient = inlet.flight.static_pressure;
+        let ambient = inlet.flight.ambient.pressure;
         let ramjet = match self.ramjet.solve(
             &split.ramjet_duct,
             free.velocity,

@@ -31,8 +31,9 @@
 //! With one stream flowing the mixing is the identity (`p_m = p8`, `A*_m = A8` for a
 //! choked throat) and the result is that stream's own nozzle of throat A8 and exit A9.
 
-use super::{check_range, InstallationError};
+use super::InstallationError;
 use crate::cycle::merge::merged_gas;
+use crate::error::RangeError;
 use crate::gas::{
     FlowBranch, FlowStation, GasError, GasModel, Nozzle, NozzleSolution, StaticState,
 };
@@ -99,19 +100,19 @@ impl SharedNozzle {
         parameters: SharedNozzleParameters,
     ) -> Result<SharedNozzle, InstallationError> {
         let p = &parameters;
-        check_range(
+        RangeError::check(
             "shared nozzle largest exit area, m^2",
             p.max_exit_area,
             1e-6,
             1e4,
         )?;
-        check_range(
+        RangeError::check(
             "shared nozzle largest area ratio",
             p.max_area_ratio,
             1.0,
             100.0,
         )?;
-        check_range(
+        RangeError::check(
             "shared nozzle gross thrust coefficient",
             p.gross_thrust_coefficient,
             0.5,
@@ -136,7 +137,7 @@ impl SharedNozzle {
         ramjet: Option<&NozzleStream>,
         ambient_pressure: f64,
     ) -> Result<SharedNozzleSolution, InstallationError> {
-        check_range("ambient pressure, Pa", ambient_pressure, 1e-3, 1e7)?;
+        RangeError::check("ambient pressure, Pa", ambient_pressure, 1e-3, 1e7)?;
         let flowing = |s: Option<&NozzleStream>| s.filter(|s| s.station.mass_flow() > 0.0).copied();
         let (turbofan, ramjet) = (flowing(turbofan), flowing(ramjet));
         let streams: Vec<NozzleStream> = turbofan.into_iter().chain(ramjet).collect();
@@ -208,7 +209,7 @@ impl SharedNozzle {
 /// Static state of `stream` at its own throat: sonic when its flow fills the throat's
 /// choked flow, else the subsonic state on the throat area.
 fn throat_state(stream: &NozzleStream) -> Result<StaticState, InstallationError> {
-    check_range("stream throat area, m^2", stream.throat_area, 1e-9, 1e4)?;
+    RangeError::check("stream throat area, m^2", stream.throat_area, 1e-9, 1e4)?;
     match stream
         .station
         .static_from_area(stream.throat_area, FlowBranch::Subsonic)

@@ -1,11 +1,9 @@
 //! `TbccEngine`: the turbine-based combined-cycle engine as one FMU model: the glue between
 //! the variable table and the combined engine of [`crate::tbcc`] (docs/tbcc.md).
 //!
-//! Station 0 outputs: the U.S. Standard Atmosphere 1976 at the flight altitude with a
-//! temperature offset ([`crate::atmosphere`]) and the free-stream total state of thermally
-//! perfect air ([`crate::gas`]): V0 = M0 a0, h(Tt0) = h(T0) + V0^2/2 and
-//! ln(Pt0/p0) = (s0(Tt0) - s0(T0))/R, with V0 from the standard's speed of sound (the
-//! speed the vehicle flies).
+//! Station 0 outputs: the flight condition of [`crate::flight`] (U.S. Standard Atmosphere
+//! 1976 with a temperature offset, V0 = M0 a0 and the total state of thermally perfect
+//! air), computed once per communication step and passed to every sub-step.
 //!
 //! Every communication step is cut into equal sub-steps no longer than `solver.subStep`;
 //! each advances the engine's dynamic states ([`crate::tbcc::EngineState`]). The engine
@@ -14,11 +12,10 @@
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use crate::atmosphere;
+use crate::flight::FlightState;
 use crate::fmi::{
     Context, DefaultExperiment, FmuModel, Logger, ModelError, ModelInfo, Status, Values, Variable,
 };
-use crate::gas;
 use crate::tbcc::mode::{ModeCommand, ModeSchedule};
 use crate::tbcc::{EngineInputs, EngineState, Plant, PlantParameters, StepNotes, TbccError};
 use serde::{Deserialize, Serialize};
@@ -101,33 +98,23 @@ pub struct TbccEngine {
 }
 
 impl TbccEngine {
-    /// Flight condition at the current inputs (station 0 outputs).
-    fn flight_condition(values: &mut Values) -> Result<(), ModelError> {
-        let mach = values.real(Var::FlightMach);
-        let ambient = atmosphere::at_geometric_altitude(
+    /// The flight condition of the current inputs ([`crate::flight`]), written to the
+    /// station 0 outputs; the engine's sub-steps read the same value.
+    fn flight_condition(values: &mut Values) -> Result<FlightState, ModelError> {
+        let flight = FlightState::new(
+            values.real(Var::FlightMach),
             values.real(Var::FlightAltitude),
             values.real(Var::FlightDeltaIsa),
         )
         .map_err(|e| ModelError::error(e.to_string()))?;
-        let speed = mach * ambient.speed_of_sound;
-        let air = gas::Gas::thermally_perfect_air();
-        let gas_error = |e: gas::GasError| ModelError::error(format!("free-stream state: {e}"));
-        let total_temperature = air
-            .enthalpy(ambient.temperature)
-            .and_then(|h| air.temperature_from_enthalpy(h + 0.5 * speed * speed))
-            .map_err(gas_error)?;
-        let total_pressure = air
-            .isentropic_pressure_ratio(ambient.temperature, total_temperature)
-            .map_err(gas_error)?
-            * ambient.pressure;
-        values.set_real(Var::AmbientT, ambient.temperature);
-        values.set_real(Var::AmbientP, ambient.pressure);
-        values.set_real(Var::AmbientRho, ambient.density);
-        values.set_real(Var::AmbientA, ambient.speed_of_sound);
-        values.set_real(Var::FreestreamV, speed);
-        values.set_real(Var::FreestreamTt, total_temperature);
-        values.set_real(Var::FreestreamPt, total_pressure);
-        Ok(())
+        values.set_real(Var::AmbientT, flight.ambient.temperature);
+        values.set_real(Var::AmbientP, flight.ambient.pressure);
+        values.set_real(Var::AmbientRho, flight.ambient.density);
+        values.set_real(Var::AmbientA, flight.ambient.speed_of_sound);
+        values.set_real(Var::FreestreamV, flight.speed);
+        values.set_real(Var::FreestreamTt, flight.total_temperature);
+        values.set_real(Var::FreestreamPt, flight.total_pressure);
+        Ok(flight)
     }
 
     fn plant_parameters(&self, values: &Values) -> Result<PlantParameters, ModelError> {
@@ -258,9 +245,9 @@ impl TbccEngine {
         &mut self,
         values: &mut Values,
         log: &Logger,
+        flight: &FlightState,
         dt: f64,
     ) -> Result<Status, ModelError> {
-        Self::flight_condition(values)?;
         let plant = self.plant(values)?;
         let inputs = Self::inputs(values)?;
         let schedule = Self::schedule(values);
@@ -277,7 +264,7 @@ impl TbccEngine {
         // bound) leaves this sub-step's outputs at the last solved values, with a warning
         // that names the condition; the dynamic states have moved on with the inputs.
         let notes = engine
-            .advance(&plant, &inputs, &schedule, dt)
+            .advance_in(&plant, &inputs, flight, &schedule, dt)
             .unwrap_or_else(|e: TbccError| StepNotes {
                 warning: Some(format!(
                     "engine not solved at flight.Mach = {}, flight.altitude = {} m, \
@@ -366,7 +353,8 @@ impl FmuModel for TbccEngine {
             Self::flight_condition(values)?;
             return Ok(Status::Ok);
         }
-        self.advance(values, log, 0.0)
+        let flight = Self::flight_condition(values)?;
+        self.advance(values, log, &flight, 0.0)
     }
 
     fn do_step(
@@ -378,9 +366,11 @@ impl FmuModel for TbccEngine {
     ) -> Result<Status, ModelError> {
         let sub_steps = (step / values.real(Var::SolverSubStep)).ceil().max(1.0);
         let dt = step / sub_steps;
+        // The inputs are held over the communication step: one flight condition for all.
+        let flight = Self::flight_condition(values)?;
         let mut status = Status::Ok;
         for _ in 0..sub_steps as u64 {
-            if self.advance(values, log, dt)? == Status::Warning {
+            if self.advance(values, log, &flight, dt)? == Status::Warning {
                 status = Status::Warning;
             }
         }

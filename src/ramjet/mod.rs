@@ -32,7 +32,8 @@
 //!   `I_sp = F / (W_f g0)` (Mattingly, *Elements of Propulsion*, AIAA 2006, ramjet cycle analysis, the
 //!   non-ideal ramjet cycle these are tested against).
 
-use crate::gas::duct::{rayleigh_choking_heat, rayleigh_heat_addition};
+use crate::error::RangeError;
+use crate::gas::duct::{rayleigh_choking_heat, rayleigh_heat_addition, MIN_DUCT_INLET_MACH};
 use crate::gas::{
     Burner, FlowBranch, FlowStation, GasError, GasModel, Nozzle, NozzleSolution, StaticState,
 };
@@ -56,31 +57,16 @@ pub enum RamjetError {
         /// Combustor entry Mach number (behind the flame holders).
         entry_mach: f64,
     },
-    /// An input lies outside its valid range.
-    #[error("{quantity} = {value} is outside the valid range [{min}, {max}]")]
-    OutOfRange {
-        /// What the number is, with its unit.
-        quantity: &'static str,
-        /// The offending value.
-        value: f64,
-        /// Lower limit.
-        min: f64,
-        /// Upper limit.
-        max: f64,
+    /// The combustor's air flow is too small for the Rayleigh relations (the air valve
+    /// just opening the ramjet duct).
+    #[error("combustor entry Mach number {entry_mach} is below the lowest the combustor is modelled at ({MIN_DUCT_INLET_MACH}): too little air for the ramjet")]
+    TooLittleAir {
+        /// Combustor entry Mach number with the fuel mixed in.
+        entry_mach: f64,
     },
-}
-
-fn check_range(quantity: &'static str, value: f64, min: f64, max: f64) -> Result<f64, RamjetError> {
-    if value >= min && value <= max {
-        Ok(value)
-    } else {
-        Err(RamjetError::OutOfRange {
-            quantity,
-            value,
-            min,
-            max,
-        })
-    }
+    /// An input lies outside its valid range.
+    #[error(transparent)]
+    OutOfRange(#[from] RangeError),
 }
 
 /// Ramjet geometry and component figures.
@@ -175,29 +161,29 @@ impl Ramjet {
     /// Ramjet burning the fuel of `gas_model` with `parameters`.
     pub fn new(gas_model: GasModel, parameters: RamjetParameters) -> Result<Ramjet, RamjetError> {
         let p = &parameters;
-        check_range("combustor area, m^2", p.combustor_area, 1e-6, 1e4)?;
-        check_range("ramjet diffuser recovery", p.diffuser_recovery, 0.5, 1.0)?;
-        check_range(
+        RangeError::check("combustor area, m^2", p.combustor_area, 1e-6, 1e4)?;
+        RangeError::check("ramjet diffuser recovery", p.diffuser_recovery, 0.5, 1.0)?;
+        RangeError::check(
             "flame-holder loss coefficient",
             p.flame_holder_loss_coefficient,
             0.0,
             10.0,
         )?;
-        check_range("combustion efficiency", p.combustion_efficiency, 0.01, 1.0)?;
-        check_range("lean equivalence-ratio limit", p.lean_limit, 0.0, 1.0)?;
-        check_range(
+        RangeError::check("combustion efficiency", p.combustion_efficiency, 0.01, 1.0)?;
+        RangeError::check("lean equivalence-ratio limit", p.lean_limit, 0.0, 1.0)?;
+        RangeError::check(
             "rich equivalence-ratio limit",
             p.rich_limit,
             p.lean_limit,
             1.0,
         )?;
-        check_range(
+        RangeError::check(
             "nozzle gross thrust coefficient",
             p.nozzle_gross_thrust_coefficient,
             0.5,
             1.0,
         )?;
-        check_range(
+        RangeError::check(
             "largest nozzle area ratio",
             p.max_nozzle_area_ratio,
             1.0,
@@ -226,15 +212,15 @@ impl Ramjet {
         equivalence_ratio: f64,
     ) -> Result<RamjetSolution, RamjetError> {
         let p = &self.parameters;
-        check_range("flight velocity, m/s", flight_velocity, 0.0, 1e4)?;
-        check_range("ambient pressure, Pa", ambient_pressure, 1e-3, 1e7)?;
-        check_range(
+        RangeError::check("flight velocity, m/s", flight_velocity, 0.0, 1e4)?;
+        RangeError::check("ambient pressure, Pa", ambient_pressure, 1e-3, 1e7)?;
+        RangeError::check(
             "equivalence ratio",
             equivalence_ratio,
             p.lean_limit,
             p.rich_limit,
         )?;
-        check_range("ramjet air flow, kg/s", entry.mass_flow(), 1e-9, 1e5)?;
+        RangeError::check("ramjet air flow, kg/s", entry.mass_flow(), 1e-9, 1e5)?;
         let air_flow = entry.mass_flow();
         let combustor_entry =
             entry.with_total_pressure(entry.total_pressure() * p.diffuser_recovery)?;
@@ -259,6 +245,12 @@ impl Ramjet {
         )?;
         let mixed_entry = mixed.static_from_area(p.combustor_area, FlowBranch::Subsonic)?;
         let heat_added = (burnt.total_enthalpy() - mixed.total_enthalpy()).max(0.0);
+        // NaN fails too, as in the Rayleigh relation's own check.
+        if !(mixed_entry.mach >= MIN_DUCT_INLET_MACH) {
+            return Err(RamjetError::TooLittleAir {
+                entry_mach: mixed_entry.mach,
+            });
+        }
         let duct =
             rayleigh_heat_addition(&mixed, mixed_entry.mach, heat_added).map_err(|error| {
                 match error {
@@ -277,7 +269,7 @@ impl Ramjet {
         let choking_heat_addition = match rayleigh_choking_heat(&mixed, mixed_entry.mach) {
             Ok(heat) => Some(heat),
             // Mach 1 lies beyond the gas model's temperature range: no choking within it.
-            Err(GasError::OutOfRange { .. }) => None,
+            Err(GasError::OutOfRange(_)) => None,
             Err(other) => return Err(other.into()),
         };
         let nozzle_throat_area = combustor_exit.choked_area()?;

@@ -58,14 +58,10 @@ impl FuelController {
         self.reference_thrust
     }
 
-    /// Caps the command at `limit` (thermal choking), so that the integral does not wind
-    /// up against it.
-    pub fn limit_to(&mut self, limit: f64) {
-        self.equivalence_ratio = self.equivalence_ratio.min(limit).max(self.lean_limit);
-    }
-
     /// Advances the controller by `dt` after a sub-step whose installed thrust was
-    /// `installed_thrust` (N).
+    /// `installed_thrust` (N) and whose ramjet could burn at most `fuel_limit` (the
+    /// equivalence ratio thermal choking or the gas tables cut the command to): the command
+    /// is capped there first, so that the integral does not wind up against it.
     pub fn update(
         &mut self,
         dt: f64,
@@ -73,7 +69,11 @@ impl FuelController {
         events: &ModeEvents,
         throttle: f64,
         installed_thrust: f64,
+        fuel_limit: Option<f64>,
     ) {
+        if let Some(limit) = fuel_limit {
+            self.equivalence_ratio = self.equivalence_ratio.min(limit).max(self.lean_limit);
+        }
         if events.contains(ModeEvent::TransitionStarted)
             || events.contains(ModeEvent::ReverseTransitionStarted)
         {

@@ -41,21 +41,22 @@ use super::controller::FuelController;
 use super::mode::{Mode, ModeCommand, ModeEvent, ModeEvents, ModeInputs, ModeLogic, ModeSchedule};
 use super::plant::Plant;
 use super::TbccError;
-use crate::atmosphere;
-use crate::gas::{Gas, GasError};
+use crate::error::RangeError;
+use crate::flight::FlightState;
+use crate::gas::FlowStation;
 use crate::inlet::drag::{
     bleed_drag, spillage_drag, DEFAULT_BLEED_EXIT_ANGLE, DEFAULT_BYPASS_EXIT_ANGLE,
 };
-use crate::inlet::{EngineDemand, FlightCondition, InletSolution};
+use crate::inlet::{EngineDemand, InletSolution};
 use crate::installation::{
-    installed_performance, nozzle_base_drag, split_engine_flow, DuctAcceptance, InstallationDrags,
-    NozzleStream,
+    installed_performance, nozzle_base_drag, split_engine_flow, DuctAcceptance, FlowSplit,
+    InstallationDrags, InstalledPerformance, NozzleStream,
 };
 use crate::ramjet::{RamjetError, RamjetSolution};
 use crate::turbofan::cycle::CycleState;
-use crate::turbofan::definition::AltitudeKind;
+use crate::turbofan::definition::{AltitudeKind, FlightCondition};
 use crate::turbofan::transient::Transient;
-use crate::turbofan::{OffDesignSolver, OperatingPoint, PowerSetting, TurbofanError};
+use crate::turbofan::{OffDesignSolver, OperatingPoint, PowerSetting, Turbofan, TurbofanError};
 
 /// Time constant of the spool run-down after shutdown, s (assumed).
 pub const SPOOL_RUNDOWN_TIME: f64 = 3.0;
@@ -138,102 +139,105 @@ impl StepNotes {
     }
 }
 
+/// What the turbofan gave the sub-step it was solved in: all the rest of the sub-step
+/// reads of it (kept whole while a solved point is held).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+struct TurbofanFlow {
+    /// Air the turbofan takes at the fan face, kg/s.
+    air_flow: f64,
+    /// Corrected airflow at the fan face, kg/s: the next sub-step's inlet demand.
+    corrected_demand: f64,
+    /// Exhaust ahead of the shared nozzle (afterburner exit).
+    exhaust: FlowStation,
+    /// The turbofan nozzle's throat area, m^2.
+    throat_area: f64,
+    /// Main-burner and afterburner fuel, kg/s.
+    fuel_flow: f64,
+    /// Main-burner exit total temperature, K.
+    tt4: f64,
+    /// Smallest constant-speed surge margin of fan, LPC and HPC.
+    surge_margin: f64,
+}
+
+/// Where the turbofan is in its run: the one state machine of the turbofan, saved whole
+/// with FMU states.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+enum TurbofanRun {
+    /// Shut down: the spools run down and nothing flows.
+    ShutDown,
+    /// Running. `transient`: the spool dynamics (`None`: the next sub-step trims the steady
+    /// balance: at the start, after a relight or a failure); `last`: the last solved flow
+    /// (`None` before the first and after a failure).
+    Running {
+        transient: Option<Transient>,
+        last: Option<TurbofanFlow>,
+    },
+    /// The lever fell to where the turbofan cannot be solved at this flight condition
+    /// (near idle at high Mach number, off the maps): its last solved flow is held until
+    /// the valve has closed its duct; the spool dynamics wait.
+    Holding {
+        transient: Option<Transient>,
+        held: TurbofanFlow,
+    },
+}
+
+/// The turbofan's power lever through a transition: it may not fall below the lowest
+/// power the turbofan was solved at once that has failed.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
+struct LeverLimit {
+    /// The lever of the last sub-step solved at the lever asked for.
+    last_solved: f64,
+    /// The lowest lever allowed until the valve is back on the turbofan side.
+    floor: f64,
+}
+
 /// The turbofan's dynamic state.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 struct TurbofanState {
+    run: TurbofanRun,
     /// Steady solver for trims (its last converged point is the warm start).
     steady: OffDesignSolver,
-    /// Spool dynamics; `None` until trimmed (start, relight, or after a failure).
-    transient: Option<Transient>,
     /// Spool speeds, rpm (run down while shut down).
     speeds: [f64; 2],
-    /// Corrected airflow demand at the fan face, kg/s (for the next sub-step's inlet).
-    corrected_demand: f64,
     /// Reheat manifold fill, 0 empty to 1 full (lit).
     afterburner_fill: f64,
-    /// Power lever of the last solved sub-step, and the lowest the lever may go this
-    /// transition (see [`EngineState::turbofan_part`]).
-    last_lever: f64,
-    lever_floor: f64,
-    /// The last solved sub-step, held while the valve closes the duct of a turbofan that
-    /// can no longer be solved (not saved with FMU states: a restored engine without it
-    /// reports the turbofan as not solved instead).
-    #[serde(skip)]
-    last_part: Option<TurbofanPart>,
-    /// The last solved point is being held (see `last_part`).
-    holding: bool,
+    lever: LeverLimit,
 }
 
-impl TurbofanState {
-    /// The turbofan at power lever `lever` (0..1, times the throttle and reheat demands)
-    /// behind `inlet`: a spool-dynamics step of `dt` (0: the current speeds), or a trim of
-    /// the steady balance when there is no transient yet or its step fails.
-    fn solve(
-        &mut self,
-        plant: &Plant,
-        inputs: &EngineInputs,
-        inlet: &InletSolution,
-        lever: f64,
-        dt: f64,
-    ) -> Result<TurbofanPart, TurbofanError> {
-        let engine = &plant.turbofan;
-        if inputs.mach > TURBOFAN_MAX_MACH {
-            return Err(TurbofanError::OutOfRange {
-                quantity: "flight Mach number of the turbofan",
-                value: inputs.mach,
-                min: 0.0,
-                max: TURBOFAN_MAX_MACH,
-            });
-        }
-        let lit = self.afterburner_fill >= 1.0;
-        let mut point = engine.operating_point(
-            crate::turbofan::definition::FlightCondition {
-                mach: inputs.mach,
-                altitude_m: inputs.altitude,
-                altitude_kind: AltitudeKind::Geometric,
-                temperature_offset_k: inputs.delta_isa,
-            },
-            PowerSetting {
-                throttle: inputs.throttle * lever,
-                afterburner: if lit { inputs.afterburner * lever } else { 0.0 },
-            },
-        )?;
-        point.inlet_recovery = Some(inlet.total_pressure_recovery);
-        let stepped = match self.transient.take() {
-            Some(mut transient) => match transient.euler_step(engine, &point, dt) {
-                Ok(cycle) => Some((cycle, transient)),
-                Err(_) => {
-                    self.transient = Some(transient);
-                    None
-                }
-            },
-            None => None,
-        };
-        let (cycle, transient) = match stepped {
-            Some(solved) => solved,
-            None => {
-                engine.solve_continued(&mut self.steady, &point)?;
-                let mut transient = engine.transient(&self.steady)?;
-                (transient.state(engine, &point)?, transient)
-            }
-        };
-        let transient = self.transient.insert(transient);
-        let unknowns = transient.unknowns();
-        // The steady solver's warm start follows the transient, for the next trim.
-        self.steady.set_start(&point, unknowns);
-        // The speeds the flow was balanced at (the transient has moved on by dt).
-        self.speeds = [unknowns[2], unknowns[3]];
-        let surge_margin = engine
-            .compressor_operations(&cycle, unknowns)?
-            .iter()
-            .map(|c| c.surge_margin_constant_speed)
-            .fold(f64::INFINITY, f64::min);
-        Ok(TurbofanPart {
-            state: cycle,
-            point,
-            surge_margin,
-        })
-    }
+/// The valve's step: its position and whether the ramjet burns.
+#[derive(Debug, Clone, Copy)]
+struct Valve {
+    position: f64,
+    ramjet_lit: bool,
+}
+
+/// The air valve's split of the inlet's engine flow between the two ducts.
+#[derive(Debug, Clone, Copy)]
+struct Split {
+    flow: FlowSplit,
+    turbofan_flow: f64,
+    ramjet_flow: f64,
+    /// Fraction of its demand the turbofan takes (its flow, fuel and exhaust scale with it).
+    taken: f64,
+    /// The turbofan's exhaust into the shared nozzle, if its duct flows.
+    turbofan_stream: Option<NozzleStream>,
+    /// The ramjet duct's air, if the ramjet is lit and its duct flows.
+    ramjet_entry: Option<FlowStation>,
+}
+
+/// The ramjet's step: its solution (`None`: no thrust) and the equivalence ratio thermal
+/// choking or the gas tables cut the controller's command to.
+#[derive(Debug, Clone, Copy)]
+struct RamjetStep {
+    solution: Option<RamjetSolution>,
+    fuel_limit: Option<f64>,
+}
+
+/// The shared nozzle's step.
+#[derive(Debug, Clone, Copy)]
+struct NozzleStep {
+    gross_thrust: f64,
+    exit_area: f64,
 }
 
 /// The dynamic state of one engine: everything an FMU state must capture.
@@ -245,12 +249,231 @@ pub struct EngineState {
     outputs: EngineOutputs,
 }
 
-/// The turbofan's contribution to one sub-step.
-#[derive(Debug, Clone, Copy)]
-struct TurbofanPart {
-    state: CycleState,
-    point: OperatingPoint,
-    surge_margin: f64,
+/// The turbofan's flight condition: the free stream's Mach number, altitude and day.
+pub(super) fn turbofan_flight(flight: &FlightState) -> FlightCondition {
+    FlightCondition {
+        mach: flight.mach,
+        altitude_m: flight.altitude,
+        altitude_kind: AltitudeKind::Geometric,
+        temperature_offset_k: flight.delta_isa,
+    }
+}
+
+/// Everything the combined engine reads of a solved turbofan (its balance unknowns, spool
+/// speeds and cycle stations), in one place: the flow it gives the sub-step and the spool
+/// speeds (rpm, in the order of [`TurbofanState::speeds`]) the flow was balanced at.
+fn turbofan_flow(
+    engine: &Turbofan,
+    steady: &mut OffDesignSolver,
+    cycle: &CycleState,
+    point: &OperatingPoint,
+    transient: &Transient,
+) -> Result<(TurbofanFlow, [f64; 2]), TurbofanError> {
+    let unknowns = transient.unknowns();
+    // The steady solver's warm start follows the transient, for the next trim.
+    steady.set_start(point, unknowns);
+    // The speeds the flow was balanced at (the transient has moved on by dt).
+    let speeds = [unknowns[2], unknowns[3]];
+    let surge_margin = engine
+        .compressor_operations(cycle, unknowns)?
+        .iter()
+        .map(|c| c.surge_margin_constant_speed)
+        .fold(f64::INFINITY, f64::min);
+    let face = &cycle.inlet_duct.total;
+    let flow = TurbofanFlow {
+        air_flow: cycle.free_stream.station.mass_flow(),
+        corrected_demand: face.mass_flow() * (face.total_temperature() / 288.15).sqrt()
+            / (face.total_pressure() / 101_325.0),
+        exhaust: cycle.afterburner.exit.total,
+        throat_area: cycle.nozzle.throat_area(),
+        fuel_flow: cycle.fuel_flow(),
+        tt4: point.tt4_k,
+        surge_margin,
+    };
+    Ok((flow, speeds))
+}
+
+impl TurbofanState {
+    /// Corrected airflow the turbofan asks of the inlet this sub-step, kg/s: its last
+    /// solved flow's (a one-sub-step lag that breaks the inlet-engine loop).
+    fn corrected_demand(&self) -> f64 {
+        match &self.run {
+            TurbofanRun::Running {
+                last: Some(flow), ..
+            }
+            | TurbofanRun::Holding { held: flow, .. } => flow.corrected_demand,
+            _ => 0.0,
+        }
+    }
+
+    /// The next sub-step re-trims the steady balance (start, relight).
+    fn retrim(&mut self) {
+        match &mut self.run {
+            TurbofanRun::Running { transient, .. } | TurbofanRun::Holding { transient, .. } => {
+                *transient = None
+            }
+            TurbofanRun::ShutDown => {}
+        }
+    }
+
+    /// The turbofan at power lever `lever` (0..1, times the throttle and reheat demands)
+    /// behind `inlet`: a step of the spool dynamics `transient` of `dt` (0: the current
+    /// speeds), or a trim of the steady balance when there is no transient yet or its step
+    /// fails.
+    #[allow(clippy::too_many_arguments)]
+    fn solve(
+        &mut self,
+        plant: &Plant,
+        inputs: &EngineInputs,
+        flight: &FlightState,
+        inlet: &InletSolution,
+        transient: &mut Option<Transient>,
+        lever: f64,
+        dt: f64,
+    ) -> Result<TurbofanFlow, TurbofanError> {
+        let engine = &plant.turbofan;
+        RangeError::check(
+            "flight Mach number of the turbofan",
+            flight.mach,
+            0.0,
+            TURBOFAN_MAX_MACH,
+        )
+        .map_err(|e| TurbofanError::OutOfRange {
+            quantity: e.quantity,
+            value: e.value,
+            min: e.min,
+            max: e.max,
+        })?;
+        let lit = self.afterburner_fill >= 1.0;
+        let mut point = engine.operating_point(
+            turbofan_flight(flight),
+            PowerSetting {
+                throttle: inputs.throttle * lever,
+                afterburner: if lit { inputs.afterburner * lever } else { 0.0 },
+            },
+        )?;
+        point.inlet_recovery = Some(inlet.total_pressure_recovery);
+        let stepped = match transient.take() {
+            Some(mut dynamics) => match dynamics.euler_step(engine, &point, dt) {
+                Ok(cycle) => Some((cycle, dynamics)),
+                Err(_) => {
+                    *transient = Some(dynamics);
+                    None
+                }
+            },
+            None => None,
+        };
+        let (cycle, dynamics) = match stepped {
+            Some(solved) => solved,
+            None => {
+                engine.solve_continued(&mut self.steady, &point)?;
+                let mut dynamics = engine.transient(&self.steady)?;
+                (dynamics.state(engine, &point)?, dynamics)
+            }
+        };
+        let dynamics = transient.insert(dynamics);
+        let (flow, speeds) = turbofan_flow(engine, &mut self.steady, &cycle, &point, dynamics)?;
+        self.speeds = speeds;
+        Ok(flow)
+    }
+
+    /// The turbofan's sub-step: solved at the lever `1 - x` (x the valve position, so the
+    /// turbofan reaches idle as the valve closes its duct); `None` (with a warning) when it
+    /// cannot be. When the lever falls to where it cannot be solved, the lever is held at
+    /// the lowest power it ran at, and failing that its last solved flow is held until the
+    /// valve has closed its duct.
+    #[allow(clippy::too_many_arguments)]
+    fn step(
+        &mut self,
+        plant: &Plant,
+        inputs: &EngineInputs,
+        flight: &FlightState,
+        inlet: &InletSolution,
+        valve: f64,
+        dt: f64,
+        notes: &mut StepNotes,
+    ) -> Option<TurbofanFlow> {
+        if inputs.afterburner > 0.0 {
+            self.afterburner_fill = (self.afterburner_fill + dt / AFTERBURNER_FILL_TIME).min(1.0);
+        } else {
+            self.afterburner_fill = 0.0;
+        }
+        if valve == 0.0 {
+            self.lever.floor = 0.0;
+        }
+        let (mut transient, last) = match std::mem::replace(&mut self.run, TurbofanRun::ShutDown) {
+            TurbofanRun::Holding { transient, held } if valve > 0.0 => {
+                self.run = TurbofanRun::Holding { transient, held };
+                return Some(held);
+            }
+            TurbofanRun::Holding { transient, held } => (transient, Some(held)),
+            TurbofanRun::Running { transient, last } => (transient, last),
+            TurbofanRun::ShutDown => (None, None),
+        };
+        let lever = (1.0 - valve).max(self.lever.floor);
+        let last_solved = self.lever.last_solved;
+        let result = match self.solve(plant, inputs, flight, inlet, &mut transient, lever, dt) {
+            Err(error) if lever < last_solved => {
+                self.lever.floor = last_solved;
+                self.solve(
+                    plant,
+                    inputs,
+                    flight,
+                    inlet,
+                    &mut transient,
+                    last_solved,
+                    dt,
+                )
+                .map_err(|_| error)
+            }
+            result => result.inspect(|_| self.lever.last_solved = lever),
+        };
+        match (result, last) {
+            (Err(error), Some(held)) if valve > 0.0 => {
+                notes.warn(|| {
+                    format!(
+                        "turbofan not solved at flight.Mach = {}, flight.altitude = {} m with \
+                         the air valve at {valve}: {error}; its last solved point is held \
+                         until the valve has closed its duct",
+                        inputs.mach, inputs.altitude
+                    )
+                });
+                self.run = TurbofanRun::Holding { transient, held };
+                Some(held)
+            }
+            (Ok(flow), _) => {
+                self.run = TurbofanRun::Running {
+                    transient,
+                    last: Some(flow),
+                };
+                Some(flow)
+            }
+            (Err(error), _) => {
+                self.run = TurbofanRun::Running {
+                    transient: None,
+                    last: None,
+                };
+                notes.warn(|| {
+                    format!(
+                        "turbofan not solved at flight.Mach = {}, flight.altitude = {} m, \
+                         control.throttle = {}: {error}; it gives no thrust this step",
+                        inputs.mach, inputs.altitude, inputs.throttle
+                    )
+                });
+                None
+            }
+        }
+    }
+
+    /// Spool run-down of a shut-down turbofan.
+    fn run_down(&mut self, plant: &Plant, dt: f64) {
+        let decay = (-dt / SPOOL_RUNDOWN_TIME).exp();
+        self.speeds = self.speeds.map(|s| s * decay);
+        self.run = TurbofanRun::ShutDown;
+        self.afterburner_fill = 0.0;
+        // A relight re-trims from the design point's warm start.
+        self.steady.clone_from(&plant.design_solver);
+    }
 }
 
 impl EngineState {
@@ -260,15 +483,17 @@ impl EngineState {
         EngineState {
             logic: ModeLogic::turbofan_start(),
             turbofan: TurbofanState {
+                run: TurbofanRun::Running {
+                    transient: None,
+                    last: None,
+                },
                 steady: plant.design_solver.clone(),
-                transient: None,
                 speeds: plant.design_speeds,
-                corrected_demand: 0.0,
                 afterburner_fill: 0.0,
-                last_lever: 1.0,
-                lever_floor: 0.0,
-                last_part: None,
-                holding: false,
+                lever: LeverLimit {
+                    last_solved: 1.0,
+                    floor: 0.0,
+                },
             },
             fuel: FuelController::new(plant),
             outputs: EngineOutputs::default(),
@@ -288,7 +513,7 @@ impl EngineState {
         schedule: &ModeSchedule,
     ) -> Result<StepNotes, TbccError> {
         self.turbofan.afterburner_fill = if inputs.afterburner > 0.0 { 1.0 } else { 0.0 };
-        self.turbofan.transient = None;
+        self.turbofan.retrim();
         // Two passes: the first sets the inlet demand the second uses.
         self.advance(plant, inputs, schedule, 0.0)?;
         self.advance(plant, inputs, schedule, 0.0)
@@ -303,139 +528,39 @@ impl EngineState {
         schedule: &ModeSchedule,
         dt: f64,
     ) -> Result<StepNotes, TbccError> {
+        let flight = FlightState::new(inputs.mach, inputs.altitude, inputs.delta_isa)?;
+        self.advance_in(plant, inputs, &flight, schedule, dt)
+    }
+
+    /// Advances by `dt` seconds in the free stream `flight` (the flight condition of
+    /// `inputs`, computed once by the caller for all sub-steps of a communication step):
+    /// the steps of the module notes, each taking the one before.
+    pub fn advance_in(
+        &mut self,
+        plant: &Plant,
+        inputs: &EngineInputs,
+        flight: &FlightState,
+        schedule: &ModeSchedule,
+        dt: f64,
+    ) -> Result<StepNotes, TbccError> {
         let mut notes = StepNotes::default();
-        let air = atmosphere::at_geometric_altitude(inputs.altitude, inputs.delta_isa)?;
-        let flight = FlightCondition::new(inputs.mach, air.temperature, air.pressure)?;
-        let speed = inputs.mach * air.speed_of_sound;
-        let stagnation = total_temperature(air.temperature, speed)?;
         let previous_mode = self.logic.mode();
-        // Also at dt = 0 (initialization, evaluation): a new command or flight condition
-        // turns the sequence's heading at once, and a forced mode shuts the other engine.
-        notes.events = self.logic.update(
-            dt,
-            &ModeInputs {
-                command: inputs.command,
-                flight_mach: inputs.mach,
-                tt2: stagnation,
-            },
-            schedule,
-        );
-        if notes.events.contains(ModeEvent::TurbofanRelit) {
-            self.turbofan.transient = None;
-        }
-        let valve = self.logic.valve_position();
-        let ramjet_lit = self.logic.ramjet_lit();
-
-        let inlet = if ramjet_lit && inputs.mach > 1.0 {
-            // The lit ramjet takes all the valve offers of the critical supply S, x S; the
-            // turbofan behind the closing valve asks (1 - x) of its demand D. Less than S
-            // in all: the bypass doors dump the excess (or the inlet goes subcritical);
-            // more: the inlet runs supercritical, as it does for the turbofan alone.
-            let critical = plant.inlet.solve(&flight, EngineDemand::Critical)?;
-            let supply = critical.engine_corrected_flow;
-            let asked = (1.0 - valve) * self.turbofan.corrected_demand + valve * supply;
-            if asked == supply {
-                critical
-            } else {
-                plant
-                    .inlet
-                    .solve(&flight, EngineDemand::CorrectedFlow(asked))?
-            }
-        } else {
-            plant.inlet.solve(
-                &flight,
-                EngineDemand::CorrectedFlow(self.turbofan.corrected_demand),
-            )?
-        };
-
-        let turbofan = if self.logic.turbofan_running() {
-            self.turbofan_part(plant, inputs, &inlet, valve, dt, &mut notes)
-        } else {
-            self.run_down(plant, dt);
-            None
-        };
-        let turbofan_demand = turbofan
-            .as_ref()
-            .map_or(0.0, |t| t.state.free_stream.station.mass_flow());
-        let split = split_engine_flow(
+        let valve = self.mode_step(inputs, flight, schedule, dt, &mut notes);
+        let inlet = self.inlet_step(plant, flight, valve)?;
+        let turbofan = self.turbofan_step(plant, inputs, flight, &inlet, valve, dt, &mut notes);
+        let split = valve_split(&inlet, valve, turbofan.as_ref())?;
+        let ramjet = self.ramjet_step(plant, flight, &split, &mut notes)?;
+        let nozzle = nozzle_step(plant, flight, &split, ramjet.solution.as_ref())?;
+        let performance = installation_step(
+            plant,
+            flight,
             &inlet,
-            valve,
-            DuctAcceptance::UpTo(turbofan_demand),
-            if ramjet_lit {
-                DuctAcceptance::TakesAll
-            } else {
-                DuctAcceptance::UpTo(0.0)
-            },
+            turbofan.as_ref(),
+            &split,
+            &nozzle,
+            &ramjet,
         )?;
-        let turbofan_flow = split.turbofan_duct.mass_flow();
-        let taken = if turbofan_demand > 0.0 {
-            turbofan_flow / turbofan_demand
-        } else {
-            0.0
-        };
-        // A stream of less than a thousandth of the engine flow (a duct all but closed) is
-        // left out of the nozzle and the ramjet, whose areas and Mach numbers it would
-        // make degenerate. (Half of one 10 ms valve stroke at 0.2/s: valve positions summed
-        // from such strokes never sit on the threshold, where round-off would decide.)
-        let flowing = |flow: f64| flow > MIN_STREAM_FRACTION * inlet.engine_flow;
-        let turbofan_stream = match &turbofan {
-            Some(t) if flowing(turbofan_flow) => {
-                let exit = t.state.afterburner.exit.total;
-                Some(NozzleStream {
-                    station: exit.with_mass_flow(exit.mass_flow() * taken)?,
-                    throat_area: t.state.nozzle.throat_area() * taken,
-                })
-            }
-            _ => None,
-        };
-        let ramjet_flow = split.ramjet_duct.mass_flow();
-        let ramjet = if ramjet_lit && flowing(ramjet_flow) {
-            self.ramjet_part(plant, &split.ramjet_duct, speed, air.pressure, &mut notes)?
-        } else {
-            None
-        };
-        let ramjet_stream = ramjet.as_ref().map(|r| NozzleStream {
-            station: r.combustor_exit,
-            throat_area: r.nozzle_throat_area,
-        });
-        let nozzle = if turbofan_stream.is_some() || ramjet_stream.is_some() {
-            Some(plant.shared_nozzle.solve(
-                turbofan_stream.as_ref(),
-                ramjet_stream.as_ref(),
-                air.pressure,
-            )?)
-        } else {
-            None
-        };
-        let gross_thrust = nozzle.as_ref().map_or(0.0, |n| n.nozzle.gross_thrust);
-        let exit_area = nozzle.as_ref().map_or(0.0, |n| n.exit_area);
-        let base = nozzle_base_drag(
-            &plant.base_correlation,
-            &inlet,
-            plant.shared_nozzle.parameters().max_exit_area,
-            exit_area,
-        )?;
-        let net_thrust = gross_thrust - (turbofan_flow + ramjet_flow) * speed;
-        let turbofan_fuel = turbofan
-            .as_ref()
-            .map_or(0.0, |t| t.state.fuel_flow() * taken);
-        let ramjet_fuel = ramjet.as_ref().map_or(0.0, |r| r.fuel_flow);
-        let performance = installed_performance(
-            net_thrust,
-            InstallationDrags {
-                spillage: spillage_drag(&plant.inlet, &inlet)?.drag,
-                bleed: bleed_drag(&inlet, DEFAULT_BLEED_EXIT_ANGLE)?,
-                bypass: split.bypass_drag(&inlet, DEFAULT_BYPASS_EXIT_ANGLE)?,
-                base: base.drag,
-            },
-            turbofan_fuel + ramjet_fuel,
-        )?;
-
-        let limits = &plant.turbofan.definition().limits;
-        let running = turbofan.is_some();
-        let turbofan_tt4 = turbofan.as_ref().map_or(stagnation, |t| t.point.tt4_k);
-        let mode = self.logic.mode();
-        if mode == Mode::ShutDown
+        if self.logic.mode() == Mode::ShutDown
             && previous_mode != Mode::ShutDown
             && inputs.mach < schedule.ramjet_ignition_mach
         {
@@ -447,150 +572,126 @@ impl EngineState {
                 )
             });
         }
-        let installed = performance.installed_thrust;
-        self.outputs = EngineOutputs {
-            installed_thrust: installed,
-            net_thrust,
-            gross_thrust,
-            spillage_drag: performance.drags.spillage,
-            bleed_drag: performance.drags.bleed,
-            bypass_drag: performance.drags.bypass,
-            base_drag: performance.drags.base,
-            total_drag: performance.total_drag,
-            captured_flow: inlet.captured_flow,
-            turbofan_flow,
-            ramjet_flow,
-            spilled_flow: inlet.spilled_flow,
-            bleed_flow: inlet.bleed_flow,
-            bypass_door_flow: split.bypass_door_flow,
-            fuel_flow: performance.fuel_flow,
-            turbofan_fuel_flow: turbofan_fuel,
-            ramjet_fuel_flow: ramjet_fuel,
-            installed_sfc: performance.installed_sfc.unwrap_or(0.0),
-            installed_isp: performance.installed_specific_impulse.unwrap_or(0.0),
-            inlet_recovery: inlet.total_pressure_recovery,
-            inlet_shock_recovery: inlet.shock_recovery,
-            tt2: inlet.engine_face.total_temperature(),
-            pt2: inlet.engine_face.total_pressure(),
-            mass_flow_ratio: inlet.mass_flow_ratio.unwrap_or(0.0),
-            inlet_unstarted: inlet.unstart,
-            n1: 100.0 * self.turbofan.speeds[0] / plant.design_speeds[0],
-            n2: 100.0 * self.turbofan.speeds[1] / plant.design_speeds[1],
-            turbofan_tt4,
-            surge_margin: turbofan.as_ref().map_or(0.0, |t| t.surge_margin),
-            ramjet_tt4: ramjet
-                .as_ref()
-                .map_or(stagnation, |r| r.combustor_exit.total_temperature()),
-            equivalence_ratio: ramjet.as_ref().map_or(0.0, |r| r.equivalence_ratio),
-            mode: mode.code(),
-            transition_fraction: self.logic.transition_fraction(),
-            over_temperature: running
-                && (stagnation > schedule.tt2_max || turbofan_tt4 > limits.max_tt4_k),
-        };
-        self.fuel
-            .update(dt, &self.logic, &notes.events, inputs.throttle, installed);
+        self.outputs = self.report(
+            plant,
+            schedule,
+            flight,
+            &inlet,
+            turbofan.as_ref(),
+            &split,
+            &ramjet,
+            &nozzle,
+            &performance,
+        );
+        self.fuel.update(
+            dt,
+            &self.logic,
+            &notes.events,
+            inputs.throttle,
+            performance.installed_thrust,
+            ramjet.fuel_limit,
+        );
         Ok(notes)
     }
 
-    /// Solves the turbofan for this sub-step; `None` (with a warning) when it cannot be.
-    /// When the power lever falls to where the turbofan cannot be solved at this flight
-    /// condition (near idle at high Mach number, off the maps), the lever is held at the
-    /// lowest power it ran at until the valve has closed its duct.
-    fn turbofan_part(
+    /// Step 1, free stream and mode logic: the fan-face total temperature Tt2 = Tt0 drives
+    /// the sequence, which moves the air valve at its rate limit. Also at dt = 0
+    /// (initialization, evaluation): a new command or flight condition turns the sequence's
+    /// heading at once, and a forced mode shuts the other engine.
+    fn mode_step(
+        &mut self,
+        inputs: &EngineInputs,
+        flight: &FlightState,
+        schedule: &ModeSchedule,
+        dt: f64,
+        notes: &mut StepNotes,
+    ) -> Valve {
+        notes.events = self.logic.update(
+            dt,
+            &ModeInputs {
+                command: inputs.command,
+                flight_mach: flight.mach,
+                tt2: flight.total_temperature,
+            },
+            schedule,
+        );
+        if notes.events.contains(ModeEvent::TurbofanRelit) {
+            self.turbofan.retrim();
+        }
+        Valve {
+            position: self.logic.valve_position(),
+            ramjet_lit: self.logic.ramjet_lit(),
+        }
+    }
+
+    /// Step 2, inlet: the engines' corrected-flow demand. The lit ramjet takes all the
+    /// valve offers of the critical supply S, x S; the turbofan behind the closing valve
+    /// asks (1 - x) of its demand D. Less than S in all: the bypass doors dump the excess
+    /// (or the inlet goes subcritical); more: the inlet runs supercritical, as it does for
+    /// the turbofan alone.
+    fn inlet_step(
+        &self,
+        plant: &Plant,
+        flight: &FlightState,
+        valve: Valve,
+    ) -> Result<InletSolution, TbccError> {
+        let demand = self.turbofan.corrected_demand();
+        if !(valve.ramjet_lit && flight.mach > 1.0) {
+            return Ok(plant
+                .inlet
+                .solve(flight, EngineDemand::CorrectedFlow(demand))?);
+        }
+        let critical = plant.inlet.solve(flight, EngineDemand::Critical)?;
+        let supply = critical.engine_corrected_flow;
+        let asked = (1.0 - valve.position) * demand + valve.position * supply;
+        if asked == supply {
+            Ok(critical)
+        } else {
+            Ok(plant
+                .inlet
+                .solve(flight, EngineDemand::CorrectedFlow(asked))?)
+        }
+    }
+
+    /// Step 3, turbofan: solved while the mode logic runs it, else its spools run down.
+    #[allow(clippy::too_many_arguments)]
+    fn turbofan_step(
         &mut self,
         plant: &Plant,
         inputs: &EngineInputs,
+        flight: &FlightState,
         inlet: &InletSolution,
-        valve: f64,
+        valve: Valve,
         dt: f64,
         notes: &mut StepNotes,
-    ) -> Option<TurbofanPart> {
-        let state = &mut self.turbofan;
-        if inputs.afterburner > 0.0 {
-            state.afterburner_fill = (state.afterburner_fill + dt / AFTERBURNER_FILL_TIME).min(1.0);
+    ) -> Option<TurbofanFlow> {
+        if self.logic.turbofan_running() {
+            self.turbofan
+                .step(plant, inputs, flight, inlet, valve.position, dt, notes)
         } else {
-            state.afterburner_fill = 0.0;
-        }
-        if valve == 0.0 {
-            state.lever_floor = 0.0;
-            state.holding = false;
-        }
-        if state.holding && state.last_part.is_some() {
-            return state.last_part;
-        }
-        let lever = (1.0 - valve).max(state.lever_floor);
-        let result = match state.solve(plant, inputs, inlet, lever, dt) {
-            Err(error) if lever < state.last_lever => {
-                state.lever_floor = state.last_lever;
-                state
-                    .solve(plant, inputs, inlet, state.last_lever, dt)
-                    .map_err(|_| error)
-            }
-            result => result.inspect(|_| state.last_lever = lever),
-        };
-        match result {
-            Err(error) if valve > 0.0 && state.last_part.is_some() => {
-                notes.warn(|| {
-                    format!(
-                        "turbofan not solved at flight.Mach = {}, flight.altitude = {} m with \
-                         the air valve at {valve}: {error}; its last solved point is held \
-                         until the valve has closed its duct",
-                        inputs.mach, inputs.altitude
-                    )
-                });
-                state.holding = true;
-                state.last_part
-            }
-            Ok(part) => {
-                state.last_part = Some(part);
-                let face = &part.state.inlet_duct.total;
-                state.corrected_demand = face.mass_flow()
-                    * (face.total_temperature() / 288.15).sqrt()
-                    / (face.total_pressure() / 101_325.0);
-                Some(part)
-            }
-            Err(error) => {
-                state.transient = None;
-                state.last_part = None;
-                state.corrected_demand = 0.0;
-                notes.warn(|| {
-                    format!(
-                        "turbofan not solved at flight.Mach = {}, flight.altitude = {} m, \
-                         control.throttle = {}: {error}; it gives no thrust this step",
-                        inputs.mach, inputs.altitude, inputs.throttle
-                    )
-                });
-                None
-            }
+            self.turbofan.run_down(plant, dt);
+            None
         }
     }
 
-    /// Spool run-down of a shut-down turbofan.
-    fn run_down(&mut self, plant: &Plant, dt: f64) {
-        let state = &mut self.turbofan;
-        let decay = (-dt / SPOOL_RUNDOWN_TIME).exp();
-        state.speeds = state.speeds.map(|s| s * decay);
-        state.transient = None;
-        state.last_part = None;
-        state.holding = false;
-        state.corrected_demand = 0.0;
-        state.afterburner_fill = 0.0;
-        // A relight re-trims from the design point's warm start.
-        state.steady.clone_from(&plant.design_solver);
-    }
-
-    /// Solves the ramjet at the controller's equivalence ratio. Thermal choking lowers the
+    /// Step 5, ramjet at the controller's equivalence ratio. Thermal choking lowers the
     /// fuel to 99 % of the choking heat release; a combustor exit beyond the gas tables
     /// (about 3000 K: very low, very fast flight) lowers it toward the lean limit. When
     /// even the lean limit cannot burn, the ramjet gives no thrust this sub-step (warned).
-    fn ramjet_part(
-        &mut self,
+    fn ramjet_step(
+        &self,
         plant: &Plant,
-        entry: &crate::gas::FlowStation,
-        speed: f64,
-        ambient_pressure: f64,
+        flight: &FlightState,
+        split: &Split,
         notes: &mut StepNotes,
-    ) -> Result<Option<RamjetSolution>, TbccError> {
+    ) -> Result<RamjetStep, TbccError> {
+        let mut step = RamjetStep {
+            solution: None,
+            fuel_limit: None,
+        };
+        let Some(entry) = &split.ramjet_entry else {
+            return Ok(step);
+        };
         let parameters = plant.ramjet.parameters();
         let lean = parameters.lean_limit;
         let mut phi = self
@@ -599,8 +700,14 @@ impl EngineState {
             .clamp(lean, parameters.rich_limit);
         let mut last_error = None;
         for _ in 0..6 {
-            match plant.ramjet.solve(entry, speed, ambient_pressure, phi) {
-                Ok(solution) => return Ok(Some(solution)),
+            match plant
+                .ramjet
+                .solve(entry, flight.speed, flight.ambient.pressure, phi)
+            {
+                Ok(solution) => {
+                    step.solution = Some(solution);
+                    return Ok(step);
+                }
                 Err(
                     error @ RamjetError::ThermalChoking {
                         heat_added,
@@ -613,10 +720,7 @@ impl EngineState {
                 }
                 // Too little air for the combustor (the valve just opening): the ramjet
                 // duct's air leaves without thrust this sub-step (charged its ram drag).
-                Err(RamjetError::Gas(GasError::OutOfRange {
-                    quantity: "duct inlet Mach number",
-                    ..
-                })) => return Ok(None),
+                Err(RamjetError::TooLittleAir { .. }) => return Ok(step),
                 Err(error @ RamjetError::Gas(_)) => {
                     phi = lean + 0.5 * (phi - lean);
                     last_error = Some(error);
@@ -626,7 +730,7 @@ impl EngineState {
             if phi < lean {
                 break;
             }
-            self.fuel.limit_to(phi);
+            step.fuel_limit = Some(phi);
         }
         notes.warn(|| {
             format!(
@@ -635,12 +739,179 @@ impl EngineState {
                 last_error.map_or_else(String::new, |e| e.to_string())
             )
         });
-        Ok(None)
+        Ok(step)
+    }
+
+    /// The outputs of the sub-step.
+    #[allow(clippy::too_many_arguments)]
+    fn report(
+        &self,
+        plant: &Plant,
+        schedule: &ModeSchedule,
+        flight: &FlightState,
+        inlet: &InletSolution,
+        turbofan: Option<&TurbofanFlow>,
+        split: &Split,
+        ramjet: &RamjetStep,
+        nozzle: &NozzleStep,
+        performance: &InstalledPerformance,
+    ) -> EngineOutputs {
+        let stagnation = flight.total_temperature;
+        let ramjet = ramjet.solution.as_ref();
+        let turbofan_tt4 = turbofan.map_or(stagnation, |t| t.tt4);
+        let limits = &plant.turbofan.definition().limits;
+        EngineOutputs {
+            installed_thrust: performance.installed_thrust,
+            net_thrust: net_thrust(flight, split, nozzle),
+            gross_thrust: nozzle.gross_thrust,
+            spillage_drag: performance.drags.spillage,
+            bleed_drag: performance.drags.bleed,
+            bypass_drag: performance.drags.bypass,
+            base_drag: performance.drags.base,
+            total_drag: performance.total_drag,
+            captured_flow: inlet.captured_flow,
+            turbofan_flow: split.turbofan_flow,
+            ramjet_flow: split.ramjet_flow,
+            spilled_flow: inlet.spilled_flow,
+            bleed_flow: inlet.bleed_flow,
+            bypass_door_flow: split.flow.bypass_door_flow,
+            fuel_flow: performance.fuel_flow,
+            turbofan_fuel_flow: turbofan_fuel(turbofan, split),
+            ramjet_fuel_flow: ramjet.map_or(0.0, |r| r.fuel_flow),
+            installed_sfc: performance.installed_sfc.unwrap_or(0.0),
+            installed_isp: performance.installed_specific_impulse.unwrap_or(0.0),
+            inlet_recovery: inlet.total_pressure_recovery,
+            inlet_shock_recovery: inlet.shock_recovery,
+            tt2: inlet.engine_face.total_temperature(),
+            pt2: inlet.engine_face.total_pressure(),
+            mass_flow_ratio: inlet.mass_flow_ratio.unwrap_or(0.0),
+            inlet_unstarted: inlet.unstart,
+            n1: 100.0 * self.turbofan.speeds[0] / plant.design_speeds[0],
+            n2: 100.0 * self.turbofan.speeds[1] / plant.design_speeds[1],
+            turbofan_tt4,
+            surge_margin: turbofan.map_or(0.0, |t| t.surge_margin),
+            ramjet_tt4: ramjet.map_or(stagnation, |r| r.combustor_exit.total_temperature()),
+            equivalence_ratio: ramjet.map_or(0.0, |r| r.equivalence_ratio),
+            mode: self.logic.mode().code(),
+            transition_fraction: self.logic.transition_fraction(),
+            over_temperature: turbofan.is_some()
+                && (stagnation > schedule.tt2_max || turbofan_tt4 > limits.max_tt4_k),
+        }
     }
 }
 
-/// Total temperature of thermally perfect air at static temperature `t` and speed `v`.
-fn total_temperature(t: f64, v: f64) -> Result<f64, TbccError> {
-    let air = Gas::thermally_perfect_air();
-    Ok(air.temperature_from_enthalpy(air.enthalpy(t)? + 0.5 * v * v)?)
+/// Step 4, air valve: the turbofan takes at most its demand W_tf of the offered
+/// `(1 - x) W2`; when it gets less (the valve closing its duct) its flow, fuel and exhaust
+/// scale with the fraction taken. The ramjet takes what the valve offers once lit; unlit,
+/// its duct's air is dumped. A stream of less than a thousandth of the engine flow (a duct
+/// all but closed) is left out of the nozzle and the ramjet, whose areas and Mach numbers
+/// it would make degenerate. (Half of one 10 ms valve stroke at 0.2/s: valve positions
+/// summed from such strokes never sit on the threshold, where round-off would decide.)
+fn valve_split(
+    inlet: &InletSolution,
+    valve: Valve,
+    turbofan: Option<&TurbofanFlow>,
+) -> Result<Split, TbccError> {
+    let turbofan_demand = turbofan.map_or(0.0, |t| t.air_flow);
+    let flow = split_engine_flow(
+        inlet,
+        valve.position,
+        DuctAcceptance::UpTo(turbofan_demand),
+        if valve.ramjet_lit {
+            DuctAcceptance::TakesAll
+        } else {
+            DuctAcceptance::UpTo(0.0)
+        },
+    )?;
+    let turbofan_flow = flow.turbofan_duct.mass_flow();
+    let ramjet_flow = flow.ramjet_duct.mass_flow();
+    let taken = if turbofan_demand > 0.0 {
+        turbofan_flow / turbofan_demand
+    } else {
+        0.0
+    };
+    let flowing = |stream: f64| stream > MIN_STREAM_FRACTION * inlet.engine_flow;
+    let turbofan_stream = match turbofan {
+        Some(t) if flowing(turbofan_flow) => Some(NozzleStream {
+            station: t.exhaust.with_mass_flow(t.exhaust.mass_flow() * taken)?,
+            throat_area: t.throat_area * taken,
+        }),
+        _ => None,
+    };
+    Ok(Split {
+        flow,
+        turbofan_flow,
+        ramjet_flow,
+        taken,
+        turbofan_stream,
+        ramjet_entry: (valve.ramjet_lit && flowing(ramjet_flow)).then_some(flow.ramjet_duct),
+    })
+}
+
+/// Step 6, shared nozzle, with the streams that flow.
+fn nozzle_step(
+    plant: &Plant,
+    flight: &FlightState,
+    split: &Split,
+    ramjet: Option<&RamjetSolution>,
+) -> Result<NozzleStep, TbccError> {
+    let ramjet_stream = ramjet.map(|r| NozzleStream {
+        station: r.combustor_exit,
+        throat_area: r.nozzle_throat_area,
+    });
+    if split.turbofan_stream.is_none() && ramjet_stream.is_none() {
+        return Ok(NozzleStep {
+            gross_thrust: 0.0,
+            exit_area: 0.0,
+        });
+    }
+    let nozzle = plant.shared_nozzle.solve(
+        split.turbofan_stream.as_ref(),
+        ramjet_stream.as_ref(),
+        flight.ambient.pressure,
+    )?;
+    Ok(NozzleStep {
+        gross_thrust: nozzle.nozzle.gross_thrust,
+        exit_area: nozzle.exit_area,
+    })
+}
+
+/// Net thrust F_N = F_g - (W_tf + W_rj) V0.
+fn net_thrust(flight: &FlightState, split: &Split, nozzle: &NozzleStep) -> f64 {
+    nozzle.gross_thrust - (split.turbofan_flow + split.ramjet_flow) * flight.speed
+}
+
+/// The turbofan's fuel for the fraction of its demand it takes, kg/s.
+fn turbofan_fuel(turbofan: Option<&TurbofanFlow>, split: &Split) -> f64 {
+    turbofan.map_or(0.0, |t| t.fuel_flow * split.taken)
+}
+
+/// Step 7, installation: spillage, bleed, bypass-door and base drags and the installed
+/// thrust F_N - D.
+fn installation_step(
+    plant: &Plant,
+    flight: &FlightState,
+    inlet: &InletSolution,
+    turbofan: Option<&TurbofanFlow>,
+    split: &Split,
+    nozzle: &NozzleStep,
+    ramjet: &RamjetStep,
+) -> Result<InstalledPerformance, TbccError> {
+    let base = nozzle_base_drag(
+        &plant.base_correlation,
+        inlet,
+        plant.shared_nozzle.parameters().max_exit_area,
+        nozzle.exit_area,
+    )?;
+    let ramjet_fuel = ramjet.solution.as_ref().map_or(0.0, |r| r.fuel_flow);
+    Ok(installed_performance(
+        net_thrust(flight, split, nozzle),
+        InstallationDrags {
+            spillage: spillage_drag(&plant.inlet, inlet)?.drag,
+            bleed: bleed_drag(inlet, DEFAULT_BLEED_EXIT_ANGLE)?,
+            bypass: split.flow.bypass_drag(inlet, DEFAULT_BYPASS_EXIT_ANGLE)?,
+            base: base.drag,
+        },
+        turbofan_fuel(turbofan, split) + ramjet_fuel,
+    )?)
 }

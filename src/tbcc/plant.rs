@@ -20,15 +20,17 @@ use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex, OnceLock};
 
+use super::engine::turbofan_flight;
 use super::TbccError;
+use crate::flight::FlightState;
 use crate::gas::GasModel;
-use crate::inlet::{EngineDemand, FlightCondition, Inlet, InletParameters};
+use crate::inlet::{EngineDemand, Inlet, InletParameters};
 use crate::installation::ramjet_mode::size_ramjet_and_nozzle;
 use crate::installation::{
     constant_dynamic_pressure_altitude, BasePressureCorrelation, SharedNozzle,
 };
 use crate::ramjet::Ramjet;
-use crate::turbofan::definition::{AirflowSizing, AltitudeKind, EngineDefinition};
+use crate::turbofan::definition::{AirflowSizing, EngineDefinition};
 use crate::turbofan::{OffDesignSolver, PowerSetting, Turbofan};
 
 /// Flight Mach number of the sizing point.
@@ -131,16 +133,11 @@ impl Plant {
             },
         )?;
         let altitude = constant_dynamic_pressure_altitude(SIZING_MACH, SIZING_DYNAMIC_PRESSURE)?;
-        let flight = FlightCondition::at_altitude(SIZING_MACH, altitude, 0.0)?;
+        let flight = FlightState::new(SIZING_MACH, altitude, 0.0)?;
         let unit_supply = unit_inlet.solve(&flight, EngineDemand::Critical)?;
         let mut solver = design_solver.clone();
         let mut point = turbofan.operating_point(
-            crate::turbofan::definition::FlightCondition {
-                mach: SIZING_MACH,
-                altitude_m: altitude,
-                altitude_kind: AltitudeKind::Geometric,
-                temperature_offset_k: 0.0,
-            },
+            turbofan_flight(&flight),
             PowerSetting {
                 throttle: 1.0,
                 afterburner: 1.0,
