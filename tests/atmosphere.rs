@@ -471,3 +471,57 @@ fn unphysical_temperature_offsets_are_errors() {
     assert!(message.contains("temperature offset 150 K"), "{message}");
     assert!(message.contains("[-100, 100]"), "{message}");
 }
+
+#[test]
+fn constant_q_points_have_the_dynamic_pressure_and_scale_height_they_claim() {
+    use tbcc::atmosphere::{constant_q_point, HEAT_CAPACITY_RATIO};
+    use tbcc::installation::constant_dynamic_pressure_altitude;
+    // Across Mach 0.5 to 6 on 20, 50 and 90 kPa paths, from far guesses, standard and
+    // off-standard days: q = gamma p M^2 / 2 at the altitude, the bisection of the
+    // installation's path agrees, and the density scale height matches a central
+    // difference of ln rho.
+    let mut worst_q = 0.0_f64;
+    let mut worst_altitude = 0.0_f64;
+    let mut worst_height = 0.0_f64;
+    for q in [20e3, 50e3, 90e3] {
+        for i in 0..=55 {
+            let mach = 0.5 + 0.1 * f64::from(i);
+            for guess in [0.0, 40_000.0] {
+                for delta_isa in [-20.0, 0.0, 20.0] {
+                    let point = constant_q_point(q, mach, delta_isa, guess).unwrap();
+                    let z = point.altitude;
+                    let air = at_geometric_altitude(z, 0.0).unwrap();
+                    if z <= 0.0 {
+                        assert!(
+                            HEAT_CAPACITY_RATIO * air.pressure * mach * mach / 2.0
+                                <= q * (1.0 + 1e-9)
+                        );
+                        continue;
+                    }
+                    let achieved = 0.5 * HEAT_CAPACITY_RATIO * air.pressure * mach * mach;
+                    worst_q = worst_q.max((achieved / q - 1.0).abs());
+                    if delta_isa == 0.0 {
+                        let bisected = constant_dynamic_pressure_altitude(mach, q).unwrap();
+                        worst_altitude = worst_altitude.max((bisected - z).abs());
+                    }
+                    let density = |h: f64| at_geometric_altitude(h, delta_isa).unwrap().density;
+                    let slope = (density(z + 1.0).ln() - density(z - 1.0).ln()) / 2.0;
+                    worst_height =
+                        worst_height.max((-1.0 / slope / point.density_scale_height - 1.0).abs());
+                }
+            }
+        }
+    }
+    println!(
+        "constant-q points: worst |q/q_target - 1| {worst_q:e}, worst altitude against the \
+         bisection {worst_altitude:e} m, worst density scale height error {worst_height:e}"
+    );
+    assert!(worst_q < 1e-9);
+    assert!(worst_altitude < 1e-6);
+    // dT/dZ over the next 10 m is exact within a layer (no point of the sweep falls within
+    // 10 m below a layer base); the central difference of ln rho is good to about 1e-7.
+    assert!(worst_height < 1e-5);
+    let clamped = constant_q_point(50e3, 0.2, 0.0, 0.0).unwrap();
+    assert_eq!(clamped.altitude, GEOMETRIC_ALTITUDE_MIN);
+    assert_eq!(clamped.density_scale_height, 0.0);
+}

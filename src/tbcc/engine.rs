@@ -41,7 +41,6 @@ use super::controller::FuelController;
 use super::mode::{Mode, ModeCommand, ModeEvent, ModeEvents, ModeInputs, ModeLogic, ModeSchedule};
 use super::plant::Plant;
 use super::TbccError;
-use crate::error::RangeError;
 use crate::flight::FlightState;
 use crate::gas::FlowStation;
 use crate::inlet::drag::{
@@ -332,18 +331,14 @@ impl TurbofanState {
         dt: f64,
     ) -> Result<TurbofanFlow, TurbofanError> {
         let engine = &plant.turbofan;
-        RangeError::check(
-            "flight Mach number of the turbofan",
-            flight.mach,
-            0.0,
-            TURBOFAN_MAX_MACH,
-        )
-        .map_err(|e| TurbofanError::OutOfRange {
-            quantity: e.quantity,
-            value: e.value,
-            min: e.min,
-            max: e.max,
-        })?;
+        if flight.mach > TURBOFAN_MAX_MACH {
+            return Err(TurbofanError::OutOfRange {
+                quantity: "flight Mach number of the turbofan",
+                value: flight.mach,
+                min: 0.0,
+                max: TURBOFAN_MAX_MACH,
+            });
+        }
         let lit = self.afterburner_fill >= 1.0;
         let mut point = engine.operating_point(
             turbofan_flight(flight),
