@@ -246,7 +246,7 @@ impl Ramjet {
         let mixed_entry = mixed.static_from_area(p.combustor_area, FlowBranch::Subsonic)?;
         let heat_added = (burnt.total_enthalpy() - mixed.total_enthalpy()).max(0.0);
         // NaN fails too, as in the Rayleigh relation's own check.
-        if !(mixed_entry.mach >= MIN_DUCT_INLET_MACH) {
+        if mixed_entry.mach.is_nan() || mixed_entry.mach < MIN_DUCT_INLET_MACH {
             return Err(RamjetError::TooLittleAir {
                 entry_mach: mixed_entry.mach,
             });

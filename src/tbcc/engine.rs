@@ -1,11 +1,13 @@
 //! The combined engine in time: the dynamic state of one installed TBCC and the
 //! quasi-steady flow balance solved at each sub-step (docs/tbcc.md).
 //!
-//! Each sub-step of length dt, in flow order:
+//! Each sub-step of length dt, in flow order, one function a step, each taking the value of
+//! the one before ([`EngineState::advance_in`]):
 //!
-//! 1. Free stream (station 0): U.S. Standard Atmosphere 1976 with the temperature offset;
-//!    the fan-face total temperature Tt2 = Tt0 (adiabatic inlet) drives the mode logic
-//!    ([`super::mode`]), which moves the air valve at its rate limit.
+//! 1. Free stream (station 0, [`crate::flight::FlightState`], computed once by the caller):
+//!    U.S. Standard Atmosphere 1976 with the temperature offset; the fan-face total
+//!    temperature Tt2 = Tt0 (adiabatic inlet) drives the mode logic ([`super::mode`]),
+//!    which moves the air valve at its rate limit.
 //! 2. Inlet ([`crate::inlet`]): the engines' corrected-flow demand: the turbofan's of the
 //!    last sub-step (a one-sub-step lag that breaks the inlet-engine loop), and with the
 //!    ramjet lit in supersonic flight `(1 - x) D_tf + x S`: the ramjet takes the valve's
@@ -30,7 +32,8 @@
 //! 6. Shared nozzle ([`crate::installation::shared_nozzle`]) with the streams that flow;
 //!    F_N = F_g - (W_tf + W_rj) V0; spillage, bleed, bypass-door and base drags;
 //!    installed thrust F_N - D ([`crate::installation::performance`]).
-//! 7. Controller ([`super::controller`]): ramjet fuel.
+//! 7. Controller ([`super::controller`]): ramjet fuel, its one writer (the ramjet's fuel
+//!    limit of step 5 is applied there).
 //!
 //! After the turbofan has shut down its spools run down with [`SPOOL_RUNDOWN_TIME`]
 //! (windmilling is not modelled); a relight re-trims it at the flight condition.
