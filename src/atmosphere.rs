@@ -41,6 +41,8 @@
 
 use thiserror::Error;
 
+use crate::error::RangeError;
+
 /// Universal gas constant R* [J/(kmol K)] (the standard's value, Part 1 text, p. 3).
 pub const UNIVERSAL_GAS_CONSTANT: f64 = 8314.32;
 /// Sea-level mean molecular weight of air M0 [kg/kmol].
@@ -168,24 +170,21 @@ const MOLECULAR_WEIGHT_RATIO: [f64; 13] = [
     0.999741, 0.999694, 0.999641, 0.999579,
 ];
 
+/// The quantity of a geometric altitude out of range.
+pub const GEOMETRIC_ALTITUDE: &str = "geometric altitude of the U.S. Standard Atmosphere 1976, m";
+/// The quantity of a geopotential altitude out of range.
+pub const GEOPOTENTIAL_ALTITUDE: &str =
+    "geopotential altitude of the U.S. Standard Atmosphere 1976, m'";
+/// The quantity of a temperature offset out of range.
+pub const TEMPERATURE_OFFSET: &str = "temperature offset from the standard day, K";
+
 /// Why an atmosphere state could not be computed.
 #[derive(Debug, Clone, Copy, PartialEq, Error)]
 pub enum AtmosphereError {
-    /// The geometric altitude is outside the range covered here.
-    #[error(
-        "geometric altitude {value} m is outside the U.S. Standard Atmosphere 1976 range \
-         [{min}, {max}] m"
-    )]
-    GeometricAltitudeOutOfRange { value: f64, min: f64, max: f64 },
-    /// The geopotential altitude is outside the range covered here.
-    #[error(
-        "geopotential altitude {value} m' is outside the U.S. Standard Atmosphere 1976 range \
-         [{min}, {max}] m'"
-    )]
-    GeopotentialAltitudeOutOfRange { value: f64, min: f64, max: f64 },
-    /// The temperature offset is outside the accepted band.
-    #[error("temperature offset {value} K is outside the valid range [{min}, {max}] K")]
-    TemperatureOffsetOutOfRange { value: f64, min: f64, max: f64 },
+    /// The geometric or geopotential altitude is outside the range covered here, or the
+    /// temperature offset outside the accepted band.
+    #[error(transparent)]
+    OutOfRange(#[from] RangeError),
     /// The offset would make the air colder than this model represents.
     #[error(
         "temperature {value} K (standard {standard} K plus offset {offset} K) is below the \
@@ -231,13 +230,12 @@ pub fn at_geometric_altitude(
     geometric_altitude: f64,
     temperature_offset: f64,
 ) -> Result<AtmosphereState, AtmosphereError> {
-    if !(GEOMETRIC_ALTITUDE_MIN..=GEOMETRIC_ALTITUDE_MAX).contains(&geometric_altitude) {
-        return Err(AtmosphereError::GeometricAltitudeOutOfRange {
-            value: geometric_altitude,
-            min: GEOMETRIC_ALTITUDE_MIN,
-            max: GEOMETRIC_ALTITUDE_MAX,
-        });
-    }
+    RangeError::check(
+        GEOMETRIC_ALTITUDE,
+        geometric_altitude,
+        GEOMETRIC_ALTITUDE_MIN,
+        GEOMETRIC_ALTITUDE_MAX,
+    )?;
     let geopotential_altitude =
         EARTH_RADIUS * geometric_altitude / (EARTH_RADIUS + geometric_altitude);
     state(
@@ -253,13 +251,12 @@ pub fn at_geopotential_altitude(
     geopotential_altitude: f64,
     temperature_offset: f64,
 ) -> Result<AtmosphereState, AtmosphereError> {
-    if !(GEOPOTENTIAL_ALTITUDE_MIN..=GEOPOTENTIAL_ALTITUDE_MAX).contains(&geopotential_altitude) {
-        return Err(AtmosphereError::GeopotentialAltitudeOutOfRange {
-            value: geopotential_altitude,
-            min: GEOPOTENTIAL_ALTITUDE_MIN,
-            max: GEOPOTENTIAL_ALTITUDE_MAX,
-        });
-    }
+    RangeError::check(
+        GEOPOTENTIAL_ALTITUDE,
+        geopotential_altitude,
+        GEOPOTENTIAL_ALTITUDE_MIN,
+        GEOPOTENTIAL_ALTITUDE_MAX,
+    )?;
     let geometric_altitude =
         EARTH_RADIUS * geopotential_altitude / (EARTH_RADIUS - geopotential_altitude);
     state(
@@ -275,13 +272,12 @@ fn state(
     geopotential_altitude: f64,
     temperature_offset: f64,
 ) -> Result<AtmosphereState, AtmosphereError> {
-    if !(-TEMPERATURE_OFFSET_LIMIT..=TEMPERATURE_OFFSET_LIMIT).contains(&temperature_offset) {
-        return Err(AtmosphereError::TemperatureOffsetOutOfRange {
-            value: temperature_offset,
-            min: -TEMPERATURE_OFFSET_LIMIT,
-            max: TEMPERATURE_OFFSET_LIMIT,
-        });
-    }
+    RangeError::check(
+        TEMPERATURE_OFFSET,
+        temperature_offset,
+        -TEMPERATURE_OFFSET_LIMIT,
+        TEMPERATURE_OFFSET_LIMIT,
+    )?;
     // Layer 0 also covers negative altitudes, so the layer is the count of higher bases passed.
     let layer_index = LAYERS[1..]
         .iter()

@@ -10,9 +10,11 @@
 
 use tbcc::atmosphere::{
     at_geometric_altitude, at_geopotential_altitude, AtmosphereError, AtmosphereState,
-    GEOMETRIC_ALTITUDE_MAX, GEOMETRIC_ALTITUDE_MIN, GEOPOTENTIAL_ALTITUDE_MAX,
-    GEOPOTENTIAL_ALTITUDE_MIN, MINIMUM_TEMPERATURE, TEMPERATURE_OFFSET_LIMIT,
+    GEOMETRIC_ALTITUDE, GEOMETRIC_ALTITUDE_MAX, GEOMETRIC_ALTITUDE_MIN, GEOPOTENTIAL_ALTITUDE,
+    GEOPOTENTIAL_ALTITUDE_MAX, GEOPOTENTIAL_ALTITUDE_MIN, MINIMUM_TEMPERATURE, TEMPERATURE_OFFSET,
+    TEMPERATURE_OFFSET_LIMIT,
 };
+use tbcc::error::RangeError;
 
 const PASCAL_PER_MILLIBAR: f64 = 100.0;
 
@@ -403,7 +405,12 @@ fn out_of_range_altitudes_are_errors() {
         f64::NEG_INFINITY,
     ] {
         match at_geometric_altitude(altitude, 0.0) {
-            Err(AtmosphereError::GeometricAltitudeOutOfRange { value, min, max }) => {
+            Err(AtmosphereError::OutOfRange(RangeError {
+                quantity: GEOMETRIC_ALTITUDE,
+                value,
+                min,
+                max,
+            })) => {
                 assert!(value.to_bits() == altitude.to_bits());
                 assert_eq!((min, max), (GEOMETRIC_ALTITUDE_MIN, GEOMETRIC_ALTITUDE_MAX));
             }
@@ -417,7 +424,12 @@ fn out_of_range_altitudes_are_errors() {
         f64::INFINITY,
     ] {
         match at_geopotential_altitude(altitude, 0.0) {
-            Err(AtmosphereError::GeopotentialAltitudeOutOfRange { min, max, .. }) => {
+            Err(AtmosphereError::OutOfRange(RangeError {
+                quantity: GEOPOTENTIAL_ALTITUDE,
+                min,
+                max,
+                ..
+            })) => {
                 assert_eq!(
                     (min, max),
                     (GEOPOTENTIAL_ALTITUDE_MIN, GEOPOTENTIAL_ALTITUDE_MAX)
@@ -434,7 +446,10 @@ fn out_of_range_altitudes_are_errors() {
         assert!(at_geopotential_altitude(altitude, 0.0).is_ok());
     }
     let message = at_geometric_altitude(90000.0, 0.0).unwrap_err().to_string();
-    assert!(message.contains("geometric altitude 90000 m"), "{message}");
+    assert!(
+        message.contains("geometric altitude of the U.S. Standard Atmosphere 1976, m = 90000"),
+        "{message}"
+    );
     assert!(message.contains("[-5000, 86000]"), "{message}");
 }
 
@@ -442,7 +457,12 @@ fn out_of_range_altitudes_are_errors() {
 fn unphysical_temperature_offsets_are_errors() {
     for offset in [100.5, -100.5, f64::NAN, f64::INFINITY] {
         match at_geometric_altitude(1000.0, offset) {
-            Err(AtmosphereError::TemperatureOffsetOutOfRange { value, min, max }) => {
+            Err(AtmosphereError::OutOfRange(RangeError {
+                quantity: TEMPERATURE_OFFSET,
+                value,
+                min,
+                max,
+            })) => {
                 assert!(value.to_bits() == offset.to_bits());
                 assert_eq!(
                     (min, max),
@@ -468,7 +488,10 @@ fn unphysical_temperature_offsets_are_errors() {
         other => panic!("{other:?}"),
     }
     let message = at_geometric_altitude(0.0, 150.0).unwrap_err().to_string();
-    assert!(message.contains("temperature offset 150 K"), "{message}");
+    assert!(
+        message.contains("temperature offset from the standard day, K = 150"),
+        "{message}"
+    );
     assert!(message.contains("[-100, 100]"), "{message}");
 }
 
