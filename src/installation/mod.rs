@@ -35,12 +35,13 @@ pub enum InstallationError {
     /// A gas-dynamics relation failed.
     #[error(transparent)]
     Gas(#[from] GasError),
-    /// The inlet could not be solved.
+    /// The inlet could not be solved (its own failures: a gas or atmosphere error inside
+    /// it is [`InstallationError::Gas`] or [`InstallationError::Atmosphere`]).
     #[error(transparent)]
-    Inlet(#[from] InletError),
-    /// The ramjet could not be solved.
+    Inlet(InletError),
+    /// The ramjet could not be solved (its own failures, as for the inlet).
     #[error(transparent)]
-    Ramjet(#[from] RamjetError),
+    Ramjet(RamjetError),
     /// The atmosphere could not be evaluated.
     #[error(transparent)]
     Atmosphere(#[from] AtmosphereError),
@@ -57,6 +58,25 @@ impl From<FlightError> for InstallationError {
         match error {
             FlightError::Atmosphere(error) => error.into(),
             FlightError::Gas(error) => error.into(),
+        }
+    }
+}
+
+impl From<InletError> for InstallationError {
+    fn from(error: InletError) -> InstallationError {
+        match error {
+            InletError::Gas(error) => error.into(),
+            InletError::Atmosphere(error) => error.into(),
+            own => InstallationError::Inlet(own),
+        }
+    }
+}
+
+impl From<RamjetError> for InstallationError {
+    fn from(error: RamjetError) -> InstallationError {
+        match error {
+            RamjetError::Gas(error) => error.into(),
+            own => InstallationError::Ramjet(own),
         }
     }
 }
