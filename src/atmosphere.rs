@@ -32,8 +32,16 @@
 //! temperature is `T_std(H) + dT`, the pressure stays the standard pressure at that altitude,
 //! and density and speed of sound follow from the offset temperature through the same
 //! eqs. (42) and (50) (with `T_M = T M0 / M`); viscosity uses the offset temperature.
+//!
+//! Constant dynamic-pressure path ([`constant_q_point`]): the altitude where
+//! `q = gamma p M^2 / 2` has a given value, by Newton steps on `ln p` with the hydrostatic
+//! `dp/dh = -p / H_p`, `H_p = R T_std / g(Z)`, `g(Z) = g0 (r0 / (r0 + Z))^2`
+//! ([`gravity`], the inverse-square law behind eq. (17)); the density scale height there
+//! follows from `rho = p / (R T)`: `1/H_rho = 1/H_p + (dT/dZ) / T`.
 
 use thiserror::Error;
+
+use crate::error::RangeError;
 
 /// Universal gas constant R* [J/(kmol K)] (the standard's value, Part 1 text, p. 3).
 pub const UNIVERSAL_GAS_CONSTANT: f64 = 8314.32;
@@ -162,24 +170,21 @@ const MOLECULAR_WEIGHT_RATIO: [f64; 13] = [
     0.999741, 0.999694, 0.999641, 0.999579,
 ];
 
+/// The quantity of a geometric altitude out of range.
+pub const GEOMETRIC_ALTITUDE: &str = "geometric altitude of the U.S. Standard Atmosphere 1976, m";
+/// The quantity of a geopotential altitude out of range.
+pub const GEOPOTENTIAL_ALTITUDE: &str =
+    "geopotential altitude of the U.S. Standard Atmosphere 1976, m'";
+/// The quantity of a temperature offset out of range.
+pub const TEMPERATURE_OFFSET: &str = "temperature offset from the standard day, K";
+
 /// Why an atmosphere state could not be computed.
 #[derive(Debug, Clone, Copy, PartialEq, Error)]
 pub enum AtmosphereError {
-    /// The geometric altitude is outside the range covered here.
-    #[error(
-        "geometric altitude {value} m is outside the U.S. Standard Atmosphere 1976 range \
-         [{min}, {max}] m"
-    )]
-    GeometricAltitudeOutOfRange { value: f64, min: f64, max: f64 },
-    /// The geopotential altitude is outside the range covered here.
-    #[error(
-        "geopotential altitude {value} m' is outside the U.S. Standard Atmosphere 1976 range \
-         [{min}, {max}] m'"
-    )]
-    GeopotentialAltitudeOutOfRange { value: f64, min: f64, max: f64 },
-    /// The temperature offset is outside the accepted band.
-    #[error("temperature offset {value} K is outside the valid range [{min}, {max}] K")]
-    TemperatureOffsetOutOfRange { value: f64, min: f64, max: f64 },
+    /// The geometric or geopotential altitude is outside the range covered here, or the
+    /// temperature offset outside the accepted band.
+    #[error(transparent)]
+    OutOfRange(#[from] RangeError),
     /// The offset would make the air colder than this model represents.
     #[error(
         "temperature {value} K (standard {standard} K plus offset {offset} K) is below the \
@@ -225,13 +230,12 @@ pub fn at_geometric_altitude(
     geometric_altitude: f64,
     temperature_offset: f64,
 ) -> Result<AtmosphereState, AtmosphereError> {
-    if !(GEOMETRIC_ALTITUDE_MIN..=GEOMETRIC_ALTITUDE_MAX).contains(&geometric_altitude) {
-        return Err(AtmosphereError::GeometricAltitudeOutOfRange {
-            value: geometric_altitude,
-            min: GEOMETRIC_ALTITUDE_MIN,
-            max: GEOMETRIC_ALTITUDE_MAX,
-        });
-    }
+    RangeError::check(
+        GEOMETRIC_ALTITUDE,
+        geometric_altitude,
+        GEOMETRIC_ALTITUDE_MIN,
+        GEOMETRIC_ALTITUDE_MAX,
+    )?;
     let geopotential_altitude =
         EARTH_RADIUS * geometric_altitude / (EARTH_RADIUS + geometric_altitude);
     state(
@@ -247,13 +251,12 @@ pub fn at_geopotential_altitude(
     geopotential_altitude: f64,
     temperature_offset: f64,
 ) -> Result<AtmosphereState, AtmosphereError> {
-    if !(GEOPOTENTIAL_ALTITUDE_MIN..=GEOPOTENTIAL_ALTITUDE_MAX).contains(&geopotential_altitude) {
-        return Err(AtmosphereError::GeopotentialAltitudeOutOfRange {
-            value: geopotential_altitude,
-            min: GEOPOTENTIAL_ALTITUDE_MIN,
-            max: GEOPOTENTIAL_ALTITUDE_MAX,
-        });
-    }
+    RangeError::check(
+        GEOPOTENTIAL_ALTITUDE,
+        geopotential_altitude,
+        GEOPOTENTIAL_ALTITUDE_MIN,
+        GEOPOTENTIAL_ALTITUDE_MAX,
+    )?;
     let geometric_altitude =
         EARTH_RADIUS * geopotential_altitude / (EARTH_RADIUS - geopotential_altitude);
     state(
@@ -269,13 +272,12 @@ fn state(
     geopotential_altitude: f64,
     temperature_offset: f64,
 ) -> Result<AtmosphereState, AtmosphereError> {
-    if !(-TEMPERATURE_OFFSET_LIMIT..=TEMPERATURE_OFFSET_LIMIT).contains(&temperature_offset) {
-        return Err(AtmosphereError::TemperatureOffsetOutOfRange {
-            value: temperature_offset,
-            min: -TEMPERATURE_OFFSET_LIMIT,
-            max: TEMPERATURE_OFFSET_LIMIT,
-        });
-    }
+    RangeError::check(
+        TEMPERATURE_OFFSET,
+        temperature_offset,
+        -TEMPERATURE_OFFSET_LIMIT,
+        TEMPERATURE_OFFSET_LIMIT,
+    )?;
     // Layer 0 also covers negative altitudes, so the layer is the count of higher bases passed.
     let layer_index = LAYERS[1..]
         .iter()
@@ -304,6 +306,80 @@ fn state(
         speed_of_sound: (HEAT_CAPACITY_RATIO * AIR_GAS_CONSTANT * molecular_temperature).sqrt(),
         dynamic_viscosity: SUTHERLAND_COEFFICIENT * temperature * temperature.sqrt()
             / (temperature + SUTHERLAND_TEMPERATURE),
+    })
+}
+
+/// Acceleration of gravity at geometric altitude `geometric_altitude` [m], m/s^2.
+pub fn gravity(geometric_altitude: f64) -> f64 {
+    let ratio = EARTH_RADIUS / (EARTH_RADIUS + geometric_altitude);
+    STANDARD_GRAVITY * ratio * ratio
+}
+
+/// A point of a constant-dynamic-pressure path.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ConstantQPoint {
+    /// Geometric altitude where q has the wanted value at the Mach number [m].
+    pub altitude: f64,
+    /// Density scale height there, -rho/(d rho/dZ) [m]: moving along the path at speed V,
+    /// dZ/dt = 2 H_rho (dV/dt)/V keeps rho V^2/2 constant.
+    pub density_scale_height: f64,
+}
+
+/// The geometric altitude where the dynamic pressure at `mach` is `dynamic_pressure` [Pa]
+/// on a day `delta_isa` [K] off standard, clamped to the atmosphere's range (with a zero
+/// scale height at the clamps), by Newton steps on ln p from `guess` [m] (module notes).
+pub fn constant_q_point(
+    dynamic_pressure: f64,
+    mach: f64,
+    delta_isa: f64,
+    guess: f64,
+) -> Result<ConstantQPoint, AtmosphereError> {
+    let standard_day =
+        |altitude: f64| at_geometric_altitude(altitude, 0.0).map(|s| (s.pressure, s.temperature));
+    let pressure_scale_height = |altitude: f64, standard_temperature: f64| {
+        AIR_GAS_CONSTANT * standard_temperature / gravity(altitude)
+    };
+    let mach = mach.max(1e-3);
+    let target = 2.0 * dynamic_pressure / (HEAT_CAPACITY_RATIO * mach * mach);
+    for (bound, beyond) in [
+        (
+            GEOMETRIC_ALTITUDE_MIN,
+            target >= standard_day(GEOMETRIC_ALTITUDE_MIN)?.0,
+        ),
+        (
+            GEOMETRIC_ALTITUDE_MAX,
+            target <= standard_day(GEOMETRIC_ALTITUDE_MAX)?.0,
+        ),
+    ] {
+        if beyond {
+            return Ok(ConstantQPoint {
+                altitude: bound,
+                density_scale_height: 0.0,
+            });
+        }
+    }
+    let mut altitude = guess.clamp(GEOMETRIC_ALTITUDE_MIN, GEOMETRIC_ALTITUDE_MAX);
+    // Exact in one step in the isothermal layers; a few steps in the others.
+    for _ in 0..30 {
+        let (pressure, temperature) = standard_day(altitude)?;
+        let step = pressure_scale_height(altitude, temperature) * (pressure / target).ln();
+        altitude = (altitude + step).clamp(GEOMETRIC_ALTITUDE_MIN, GEOMETRIC_ALTITUDE_MAX);
+        if step.abs() < 1e-4 {
+            break;
+        }
+    }
+    let (_, temperature) = standard_day(altitude)?;
+    let delta = if altitude + 10.0 <= GEOMETRIC_ALTITUDE_MAX {
+        10.0
+    } else {
+        -10.0
+    };
+    let lapse = (standard_day(altitude + delta)?.1 - temperature) / delta;
+    let inverse =
+        1.0 / pressure_scale_height(altitude, temperature) + lapse / (temperature + delta_isa);
+    Ok(ConstantQPoint {
+        altitude,
+        density_scale_height: 1.0 / inverse,
     })
 }
 

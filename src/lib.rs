@@ -3,6 +3,7 @@
 //! Rust without any FMI dependency: the FMUs in `fmu/` wrap it (docs/architecture.md).
 //!
 //! * [`atmosphere`]: U.S. Standard Atmosphere 1976.
+//! * [`flight`]: the flight condition at station 0, computed once and read by every part.
 //! * [`gas`]: gas dynamics foundation (thermally and calorically perfect gases, flow stations,
 //!   shock and nozzle relations).
 //! * [`cycle`]: turbofan cycle elements (inlet, ducts, compressors, burners, turbines, shafts,
@@ -26,6 +27,7 @@
 pub mod atmosphere;
 pub mod cycle;
 pub mod error;
+pub mod flight;
 pub mod gas;
 pub mod inlet;
 pub mod installation;

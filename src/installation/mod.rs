@@ -23,6 +23,8 @@ pub use ramjet_mode::{
 pub use shared_nozzle::{NozzleStream, SharedNozzle, SharedNozzleParameters, SharedNozzleSolution};
 
 use crate::atmosphere::AtmosphereError;
+use crate::error::RangeError;
+use crate::flight::FlightError;
 use crate::gas::GasError;
 use crate::inlet::InletError;
 use crate::ramjet::RamjetError;
@@ -33,47 +35,48 @@ pub enum InstallationError {
     /// A gas-dynamics relation failed.
     #[error(transparent)]
     Gas(#[from] GasError),
-    /// The inlet could not be solved.
+    /// The inlet could not be solved (its own failures: a gas or atmosphere error inside
+    /// it is [`InstallationError::Gas`] or [`InstallationError::Atmosphere`]).
     #[error(transparent)]
-    Inlet(#[from] InletError),
-    /// The ramjet could not be solved.
+    Inlet(InletError),
+    /// The ramjet could not be solved (its own failures, as for the inlet).
     #[error(transparent)]
-    Ramjet(#[from] RamjetError),
+    Ramjet(RamjetError),
     /// The atmosphere could not be evaluated.
     #[error(transparent)]
     Atmosphere(#[from] AtmosphereError),
     /// An input lies outside its valid range.
-    #[error("{quantity} = {value} is outside the valid range [{min}, {max}]")]
-    OutOfRange {
-        /// What the number is, with its unit.
-        quantity: &'static str,
-        /// The offending value.
-        value: f64,
-        /// Lower limit.
-        min: f64,
-        /// Upper limit.
-        max: f64,
-    },
+    #[error(transparent)]
+    OutOfRange(#[from] RangeError),
     /// Neither stream carries flow into the shared nozzle.
     #[error("no flow enters the shared nozzle")]
     NoNozzleFlow,
 }
 
-/// Checks that `value` lies in `[min, max]` (false for NaN).
-pub(crate) fn check_range(
-    quantity: &'static str,
-    value: f64,
-    min: f64,
-    max: f64,
-) -> Result<f64, InstallationError> {
-    if value >= min && value <= max {
-        Ok(value)
-    } else {
-        Err(InstallationError::OutOfRange {
-            quantity,
-            value,
-            min,
-            max,
-        })
+impl From<FlightError> for InstallationError {
+    fn from(error: FlightError) -> InstallationError {
+        match error {
+            FlightError::Atmosphere(error) => error.into(),
+            FlightError::Gas(error) => error.into(),
+        }
+    }
+}
+
+impl From<InletError> for InstallationError {
+    fn from(error: InletError) -> InstallationError {
+        match error {
+            InletError::Gas(error) => error.into(),
+            InletError::Atmosphere(error) => error.into(),
+            own => InstallationError::Inlet(own),
+        }
+    }
+}
+
+impl From<RamjetError> for InstallationError {
+    fn from(error: RamjetError) -> InstallationError {
+        match error {
+            RamjetError::Gas(error) => error.into(),
+            own => InstallationError::Ramjet(own),
+        }
     }
 }
