@@ -622,7 +622,7 @@ fn degenerate_design_points_are_errors() {
         assert!(
             matches!(
                 result,
-                Err(MapError::OutOfRange { .. } | MapError::NonFiniteInput { .. })
+                Err(MapError::OutOfRange(_) | MapError::NonFiniteInput { .. })
             ),
             "{bad:?}"
         );

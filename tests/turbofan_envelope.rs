@@ -62,7 +62,7 @@ fn envelope_points_converge_or_return_named_limits() {
                             let message = error.to_string();
                             assert!(!message.contains("NaN"), "{message}");
                             let cause = match &error {
-                                TurbofanError::OutOfRange { quantity, .. } => quantity.to_string(),
+                                TurbofanError::OutOfRange(range) => range.quantity.to_string(),
                                 TurbofanError::Gas(e) => format!("gas: {e}")
                                     .split(" = ")
                                     .next()

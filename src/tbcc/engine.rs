@@ -178,12 +178,12 @@ impl TurbofanState {
     ) -> Result<TurbofanPart, TurbofanError> {
         let engine = &plant.turbofan;
         if inputs.mach > TURBOFAN_MAX_MACH {
-            return Err(TurbofanError::OutOfRange {
+            return Err(TurbofanError::OutOfRange(crate::error::RangeError {
                 quantity: "flight Mach number of the turbofan",
                 value: inputs.mach,
                 min: 0.0,
                 max: TURBOFAN_MAX_MACH,
-            });
+            }));
         }
         let lit = self.afterburner_fill >= 1.0;
         let mut point = engine.operating_point(

@@ -37,7 +37,7 @@ use super::definition::{
     AirflowSizing, AltitudeKind, BypassSizing, CompressorDefinition, EngineDefinition,
     FlightCondition,
 };
-use super::error::{check_range, TurbofanError, TurbofanResult};
+use super::error::{TurbofanError, TurbofanResult};
 use super::map::{
     CompressorMap, DesignPoint, ScaledCompressorMap, ScaledTurbineMap, SurgeMargins, TurbineMap,
 };
@@ -45,6 +45,7 @@ use crate::atmosphere;
 use crate::cycle::afterburner::Reheat;
 use crate::cycle::compressor::{corrected_flow, corrected_speed};
 use crate::cycle::inlet::FreeStream;
+use crate::error::RangeError;
 use crate::gas::{FlowStation, Fuel, GasModel};
 use crate::solver::{NewtonOptions, NewtonSolver, SolveError, SolveReport};
 
@@ -371,7 +372,7 @@ fn flight_state(
     definition: &EngineDefinition,
     flight: &FlightCondition,
 ) -> TurbofanResult<(FreeStream, f64)> {
-    let mach = check_range("flight Mach number", flight.mach, 0.0, MAX_FLIGHT_MACH)?;
+    let mach = RangeError::check("flight Mach number", flight.mach, 0.0, MAX_FLIGHT_MACH)?;
     let air = match flight.altitude_kind {
         AltitudeKind::Geopotential => {
             atmosphere::at_geopotential_altitude(flight.altitude_m, flight.temperature_offset_k)?
@@ -748,7 +749,7 @@ impl Turbofan {
         let (free_stream, own_recovery) =
             flight_state(&self.model, &self.definition, &point.flight)?;
         let recovery = match point.inlet_recovery {
-            Some(r) => check_range("inlet total-pressure recovery Pt2/Pt0", r, 0.01, 1.0)?,
+            Some(r) => RangeError::check("inlet total-pressure recovery Pt2/Pt0", r, 0.01, 1.0)?,
             None => own_recovery,
         };
         Ok((free_stream, recovery))
@@ -762,9 +763,9 @@ impl Turbofan {
         solver: &mut OffDesignSolver,
         point: &OperatingPoint,
     ) -> TurbofanResult<OffDesignSolution> {
-        check_range("Tt4, K", point.tt4_k, 200.0, 2500.0)?;
+        RangeError::check("Tt4, K", point.tt4_k, 200.0, 2500.0)?;
         if let Some(t) = point.afterburner_temperature_k {
-            check_range("afterburner exit temperature, K", t, 200.0, 2600.0)?;
+            RangeError::check("afterburner exit temperature, K", t, 200.0, 2600.0)?;
         }
         let (free_stream, ram_recovery) = self.flight_state(point)?;
         solver.unknowns.copy_from(&solver.converged);
@@ -800,12 +801,12 @@ impl Turbofan {
             for (i, name) in UNKNOWN_NAMES.iter().enumerate() {
                 let margin = 1e-9 * (upper[i] - lower[i]);
                 if best[i] <= lower[i] + margin || best[i] >= upper[i] - margin {
-                    return TurbofanError::OutOfRange {
+                    return TurbofanError::OutOfRange(RangeError {
                         quantity: name,
                         value: best[i],
                         min: lower[i],
                         max: upper[i],
-                    };
+                    });
                 }
             }
         }

@@ -6,6 +6,7 @@ use std::path::PathBuf;
 
 use super::map::MapError;
 use crate::atmosphere::AtmosphereError;
+use crate::error::RangeError;
 use crate::gas::GasError;
 use crate::solver::{SolveError, StopReason};
 
@@ -25,13 +26,8 @@ pub enum TurbofanError {
     #[error("engine definition: {quantity} is required at design")]
     MissingDesignValue { quantity: &'static str },
     /// An input or a state of the cycle is outside its valid range.
-    #[error("{quantity} = {value} is outside the valid range [{min}, {max}]")]
-    OutOfRange {
-        quantity: &'static str,
-        value: f64,
-        min: f64,
-        max: f64,
-    },
+    #[error(transparent)]
+    OutOfRange(#[from] RangeError),
     /// A gas-dynamic element failed (choked duct, temperature beyond the tables, ...).
     #[error("gas dynamics: {0}")]
     Gas(#[from] GasError),
@@ -70,24 +66,5 @@ impl TurbofanError {
                 stop: None,
             },
         }
-    }
-}
-
-/// `value` if it lies in [min, max], else a named range error.
-pub(crate) fn check_range(
-    quantity: &'static str,
-    value: f64,
-    min: f64,
-    max: f64,
-) -> TurbofanResult<f64> {
-    if (min..=max).contains(&value) {
-        Ok(value)
-    } else {
-        Err(TurbofanError::OutOfRange {
-            quantity,
-            value,
-            min,
-            max,
-        })
     }
 }

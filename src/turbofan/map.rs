@@ -78,6 +78,8 @@ use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
 
+use crate::error::RangeError;
+
 /// Errors of map loading, lookup and scaling.
 #[derive(Debug, thiserror::Error)]
 pub enum MapError {
@@ -92,13 +94,8 @@ pub enum MapError {
     InvalidMap { map: String, problem: String },
     #[error("{quantity} = {value} is not finite (valid: a finite number)")]
     NonFiniteInput { quantity: &'static str, value: f64 },
-    #[error("{quantity} = {value} is outside its valid range {min} to {max}")]
-    OutOfRange {
-        quantity: &'static str,
-        value: f64,
-        min: f64,
-        max: f64,
-    },
+    #[error(transparent)]
+    OutOfRange(#[from] RangeError),
     #[error(
         "map {map}: lookup at ({speed}, {second_axis}) overflows (valid: points whose \
          linear extrapolation stays finite)"
@@ -618,16 +615,7 @@ fn finite(quantity: &'static str, value: f64) -> Result<f64, MapError> {
 
 fn positive(quantity: &'static str, value: f64) -> Result<f64, MapError> {
     finite(quantity, value)?;
-    if value > 0.0 {
-        Ok(value)
-    } else {
-        Err(MapError::OutOfRange {
-            quantity,
-            value,
-            min: f64::MIN_POSITIVE,
-            max: f64::MAX,
-        })
-    }
+    Ok(RangeError::check_positive(quantity, value)?)
 }
 
 fn invalid(map: &str, problem: String) -> MapError {

@@ -19,7 +19,8 @@ use serde::Serialize;
 
 use super::definition::FlightCondition;
 use super::engine::{OffDesignSolution, OffDesignSolver, OperatingPoint, Turbofan};
-use super::error::{check_range, TurbofanResult};
+use super::error::TurbofanResult;
+use crate::error::RangeError;
 
 /// Smallest continuation step, as a fraction of the path.
 pub const MIN_CONTINUATION_STEP: f64 = 1.0 / 256.0;
@@ -45,8 +46,8 @@ impl Turbofan {
         setting: PowerSetting,
     ) -> TurbofanResult<OperatingPoint> {
         let schedule = &self.definition().power_setting;
-        let throttle = check_range("throttle", setting.throttle, 0.0, 1.0)?;
-        let afterburner = check_range("afterburner setting", setting.afterburner, 0.0, 1.0)?;
+        let throttle = RangeError::check("throttle", setting.throttle, 0.0, 1.0)?;
+        let afterburner = RangeError::check("afterburner setting", setting.afterburner, 0.0, 1.0)?;
         Ok(OperatingPoint {
             flight,
             tt4_k: lerp(schedule.idle_tt4_k, schedule.max_dry_tt4_k, throttle),

@@ -19,7 +19,8 @@ use serde::Serialize;
 
 use super::cycle::CycleState;
 use super::engine::{OffDesignSolver, OperatingPoint, Turbofan, OFF_DESIGN_UNKNOWNS};
-use super::error::{check_range, TurbofanError, TurbofanResult};
+use super::error::{TurbofanError, TurbofanResult};
+use crate::error::RangeError;
 use crate::solver::{NewtonOptions, NewtonSolver};
 
 /// Flow unknowns of the transient: the off-design unknowns without N1 and N2.
@@ -59,13 +60,13 @@ impl Turbofan {
         let start = steady.converged_unknowns();
         let spools = &self.definition().spools;
         let inertias = [
-            check_range(
+            RangeError::check(
                 "LP rotor inertia, kg m^2",
                 spools.low_pressure.rotor_inertia_kg_m2,
                 f64::MIN_POSITIVE,
                 f64::MAX,
             )?,
-            check_range(
+            RangeError::check(
                 "HP rotor inertia, kg m^2",
                 spools.high_pressure.rotor_inertia_kg_m2,
                 f64::MIN_POSITIVE,
@@ -156,7 +157,7 @@ impl Transient {
         point: &OperatingPoint,
         dt_s: f64,
     ) -> TurbofanResult<CycleState> {
-        check_range("time step, s", dt_s, 0.0, 1.0)?;
+        RangeError::check("time step, s", dt_s, 0.0, 1.0)?;
         let speeds = self.speeds;
         let state = self.flow_state(engine, point, speeds)?;
         let rate = self.accelerations(engine, &state, speeds)?;
@@ -224,7 +225,7 @@ impl Transient {
         point: &OperatingPoint,
         dt_s: f64,
     ) -> TurbofanResult<TransientSample> {
-        check_range("time step, s", dt_s, 1e-6, 1.0)?;
+        RangeError::check("time step, s", dt_s, 1e-6, 1.0)?;
         let start = self.speeds;
         let (rate, net_thrust_n, fuel_flow_kg_s) = self.derivatives(engine, point, start)?;
         let predicted = [start[0] + dt_s * rate[0], start[1] + dt_s * rate[1]];
