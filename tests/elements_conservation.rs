@@ -8,7 +8,7 @@ use tbcc::cycle::bleed::{CompressorBleed, CoolingInflow};
 use tbcc::cycle::combustor::{Combustor, FuelSchedule};
 use tbcc::cycle::compressor::Compressor;
 use tbcc::cycle::duct::Duct;
-use tbcc::cycle::inlet::Inlet;
+use tbcc::cycle::inlet::RamRecoveryInlet;
 use tbcc::cycle::merge::merge;
 use tbcc::cycle::shaft::Shaft;
 use tbcc::cycle::{mixer, nozzle, splitter, turbine, SizedStation};
@@ -223,7 +223,7 @@ fn off_design_in_design_sizing_reproduces_design() {
     let d = turbine::design(&model, &hot, &[], 2.5, 0.9, 0.4).unwrap();
     let o = turbine::off_design(&model, &hot, &[], 2.5, 0.9, d.exit.area).unwrap();
     assert!((o.exit.static_state.unwrap().mach - 0.4).abs() < 1e-10);
-    let inlet_element = Inlet::new(0.97).unwrap();
+    let inlet_element = RamRecoveryInlet::new(0.97).unwrap();
     let free_stream =
         tbcc::cycle::inlet::FreeStream::new(model.air(), 20.0, 20_000.0, 220.0, 1.5).unwrap();
     let d = inlet_element.design(&free_stream, 0.5).unwrap();
@@ -267,7 +267,7 @@ fn nonphysical_inputs_are_errors_not_panics() {
     let inlet = air(20.0, 100_000.0, 300.0);
     assert!(matches!(Duct::new(1.5), Err(GasError::OutOfRange { .. })));
     assert!(Duct::new(f64::NAN).is_err());
-    assert!(Inlet::new(1.2).is_err());
+    assert!(RamRecoveryInlet::new(1.2).is_err());
     assert!(CompressorBleed::new(0.1, 1.5, 0.5).is_err());
     assert!(Compressor::new([CompressorBleed::new(0.6, 0.5, 0.5).unwrap(); 2]).is_err());
     let compressor = Compressor::new([]).unwrap();

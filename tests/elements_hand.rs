@@ -9,7 +9,7 @@ use tbcc::cycle::bleed::{BleedOut, CompressorBleed, CoolingInflow};
 use tbcc::cycle::combustor::{Combustor, FuelSchedule};
 use tbcc::cycle::compressor::Compressor;
 use tbcc::cycle::duct::Duct;
-use tbcc::cycle::inlet::{FreeStream, Inlet};
+use tbcc::cycle::inlet::{FreeStream, RamRecoveryInlet};
 use tbcc::cycle::shaft::{torque, Shaft};
 use tbcc::cycle::{mixer, nozzle, splitter, turbine};
 use tbcc::gas::{FlowStation, GasModel, NozzleRegime};
@@ -68,7 +68,10 @@ fn free_stream_inlet_and_ram_drag() {
     );
     let velocity = mach * (GAMMA * R * ts).sqrt();
     close("V0", free_stream.velocity, velocity);
-    let inlet = Inlet::new(0.85).unwrap().design(&free_stream, 0.5).unwrap();
+    let inlet = RamRecoveryInlet::new(0.85)
+        .unwrap()
+        .design(&free_stream, 0.5)
+        .unwrap();
     close("ram drag", inlet.ram_drag, w * velocity);
     close(
         "Pt2",

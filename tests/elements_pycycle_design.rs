@@ -14,7 +14,7 @@ use tbcc::cycle::bleed::{BleedOut, CompressorBleed, CoolingInflow};
 use tbcc::cycle::combustor::{Combustor, FuelSchedule};
 use tbcc::cycle::compressor::Compressor;
 use tbcc::cycle::duct::Duct;
-use tbcc::cycle::inlet::{FreeStream, Inlet};
+use tbcc::cycle::inlet::{FreeStream, RamRecoveryInlet};
 use tbcc::cycle::{mixer, nozzle, splitter, turbine};
 use tbcc::gas::{FlowStation, GasModel, NozzleRegime};
 
@@ -110,7 +110,7 @@ fn free_stream_and_ram_recovery() {
         1302.7965780519683,
         2e-4,
     );
-    let inlet = Inlet::new(0.999)
+    let inlet = RamRecoveryInlet::new(0.999)
         .unwrap()
         .design(&free_stream, 0.751)
         .unwrap();

@@ -14,7 +14,7 @@ use tbcc::cycle::bleed::{BleedOut, CompressorBleed, CoolingInflow};
 use tbcc::cycle::combustor::{Combustor, FuelSchedule};
 use tbcc::cycle::compressor::Compressor;
 use tbcc::cycle::duct::Duct;
-use tbcc::cycle::inlet::{FreeStream, Inlet};
+use tbcc::cycle::inlet::{FreeStream, RamRecoveryInlet};
 use tbcc::cycle::mixer::MixerAreas;
 use tbcc::cycle::shaft::Shaft;
 use tbcc::cycle::sizing::ExitArea;
@@ -75,7 +75,7 @@ pub struct Turbofan {
     elements: Elements,
     model: GasModel,
     free_stream: FreeStream,
-    inlet: Inlet,
+    inlet: RamRecoveryInlet,
     sizing: Sizing,
 }
 
@@ -172,7 +172,7 @@ impl Turbofan {
             393.854 * RANKINE,
             0.8,
         )?;
-        let inlet = Inlet::new(0.999)?;
+        let inlet = RamRecoveryInlet::new(0.999)?;
         let e = elements()?;
         let bypass_ratio = 2.403_273_923_278_631;
         let mut design = None;

@@ -60,26 +60,28 @@ impl FreeStream {
     }
 }
 
-/// Inlet of total pressure recovery `ram_recovery` = Pt2/Pt0.
+/// The turbofan's own inlet: total pressure recovery `ram_recovery` = Pt2/Pt0 and nothing
+/// else (named apart from [`crate::inlet::Inlet`], the shared supersonic inlet that supplies
+/// that recovery in the combined engine).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Inlet {
+pub struct RamRecoveryInlet {
     ram_recovery: f64,
 }
 
 /// Inlet exit and ram drag.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct InletSolution {
+pub struct RamRecoveryInletSolution {
     /// Exit station (2) with its area.
     pub exit: SizedStation,
     /// Ram drag, N.
     pub ram_drag: f64,
 }
 
-impl Inlet {
+impl RamRecoveryInlet {
     /// Inlet with ram recovery Pt2/Pt0 in (0, 1].
-    pub fn new(ram_recovery: f64) -> GasResult<Inlet> {
+    pub fn new(ram_recovery: f64) -> GasResult<RamRecoveryInlet> {
         check_range("inlet ram recovery", ram_recovery, f64::MIN_POSITIVE, 1.0)?;
-        Ok(Inlet { ram_recovery })
+        Ok(RamRecoveryInlet { ram_recovery })
     }
 
     /// Ram recovery Pt2/Pt0.
@@ -88,7 +90,11 @@ impl Inlet {
     }
 
     /// Design: exit area from the exit Mach number.
-    pub fn design(&self, free_stream: &FreeStream, exit_mach: f64) -> GasResult<InletSolution> {
+    pub fn design(
+        &self,
+        free_stream: &FreeStream,
+        exit_mach: f64,
+    ) -> GasResult<RamRecoveryInletSolution> {
         self.run(free_stream, ExitSizing::DesignMach(exit_mach))
     }
 
@@ -97,15 +103,19 @@ impl Inlet {
         &self,
         free_stream: &FreeStream,
         exit_area: impl Into<ExitArea>,
-    ) -> GasResult<InletSolution> {
+    ) -> GasResult<RamRecoveryInletSolution> {
         self.run(free_stream, ExitSizing::area(exit_area))
     }
 
-    fn run(&self, free_stream: &FreeStream, sizing: ExitSizing) -> GasResult<InletSolution> {
+    fn run(
+        &self,
+        free_stream: &FreeStream,
+        sizing: ExitSizing,
+    ) -> GasResult<RamRecoveryInletSolution> {
         let total = free_stream
             .station
             .with_total_pressure(self.ram_recovery * free_stream.station.total_pressure())?;
-        Ok(InletSolution {
+        Ok(RamRecoveryInletSolution {
             exit: sizing.apply(total)?,
             ram_drag: free_stream.ram_drag(),
         })

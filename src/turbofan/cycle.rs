@@ -24,7 +24,7 @@ use crate::cycle::bleed::{BleedOut, BleedOutSolution, CompressorBleed, CoolingIn
 use crate::cycle::combustor::{Combustor, CombustorSolution, FuelSchedule};
 use crate::cycle::compressor::{Compressor, CompressorSolution};
 use crate::cycle::duct::Duct;
-use crate::cycle::inlet::{FreeStream, Inlet, InletSolution};
+use crate::cycle::inlet::{FreeStream, RamRecoveryInlet, RamRecoveryInletSolution};
 use crate::cycle::mixer::{self, MixerAreas, MixerSolution};
 use crate::cycle::nozzle::{self, ExhaustSolution};
 use crate::cycle::shaft::{Shaft, ShaftBalance};
@@ -113,7 +113,7 @@ impl Sizing {
 
 /// Design (size the areas) or off-design (use them).
 #[derive(Debug, Clone, Copy)]
-pub(crate) enum Mode<'a> {
+pub(crate) enum SizingMode<'a> {
     Design,
     OffDesign {
         sizing: &'a Sizing,
@@ -172,7 +172,7 @@ pub(crate) struct CycleInput {
 #[derive(Debug, Clone, Copy)]
 pub struct CycleState {
     pub free_stream: FreeStream,
-    pub inlet: InletSolution,
+    pub inlet: RamRecoveryInletSolution,
     pub inlet_duct: SizedStation,
     pub fan: CompressorSolution<0>,
     pub splitter: SplitterSolution,
@@ -304,14 +304,14 @@ impl Elements {
     /// Runs `design` with the exit's Mach number or `off_design` with its sized area.
     fn sized<T>(
         &self,
-        mode: Mode,
+        mode: SizingMode,
         exit: Exit,
         design: impl FnOnce(f64) -> GasResult<T>,
         off_design: impl FnOnce(ExitArea) -> GasResult<T>,
     ) -> GasResult<T> {
         match mode {
-            Mode::Design => design(self.exit_machs[exit as usize]),
-            Mode::OffDesign { sizing, statics } => off_design(ExitArea {
+            SizingMode::Design => design(self.exit_machs[exit as usize]),
+            SizingMode::OffDesign { sizing, statics } => off_design(ExitArea {
                 area: sizing.exits[exit as usize],
                 statics,
             }),
@@ -320,7 +320,7 @@ impl Elements {
 
     fn duct(
         &self,
-        mode: Mode,
+        mode: SizingMode,
         exit: Exit,
         duct: &Duct,
         inlet: &FlowStation,
@@ -335,7 +335,7 @@ impl Elements {
 
     fn compress<const N: usize>(
         &self,
-        mode: Mode,
+        mode: SizingMode,
         exit: Exit,
         compressor: &Compressor<N>,
         inlet: &FlowStation,
@@ -352,7 +352,7 @@ impl Elements {
 
     fn expand(
         &self,
-        mode: Mode,
+        mode: SizingMode,
         exit: Exit,
         model: &GasModel,
         inlet: &FlowStation,
@@ -373,12 +373,12 @@ impl Elements {
     pub(crate) fn run(
         &self,
         model: &GasModel,
-        mode: Mode,
+        mode: SizingMode,
         input: &CycleInput,
         schedule: &impl StageSchedule,
     ) -> TurbofanResult<CycleState> {
         let free_stream = input.free_stream;
-        let inlet_element = Inlet::new(input.ram_recovery)?;
+        let inlet_element = RamRecoveryInlet::new(input.ram_recovery)?;
         let inlet = self.sized(
             mode,
             Exit::Inlet,
@@ -389,13 +389,13 @@ impl Elements {
         let fan_point = schedule.compressor(CompressorStage::Fan, &inlet_duct.total)?;
         let fan = self.compress(mode, Exit::Fan, &self.unbled, &inlet_duct.total, fan_point)?;
         let splitter = match mode {
-            Mode::Design => splitter::design(
+            SizingMode::Design => splitter::design(
                 &fan.exit.total,
                 input.bypass_ratio,
                 self.splitter_machs.0,
                 self.splitter_machs.1,
             )?,
-            Mode::OffDesign { sizing, statics } => splitter::off_design(
+            SizingMode::OffDesign { sizing, statics } => splitter::off_design(
                 &fan.exit.total,
                 input.bypass_ratio,
                 &SplitterAreas {
@@ -460,13 +460,13 @@ impl Elements {
             &splitter.bypass.total,
         )?;
         let mixer = match mode {
-            Mode::Design => mixer::design(
+            SizingMode::Design => mixer::design(
                 model,
                 &lpt_duct.total,
                 &bypass_duct.total,
                 self.mixer_core_mach,
             )?,
-            Mode::OffDesign { sizing, .. } => {
+            SizingMode::OffDesign { sizing, .. } => {
                 mixer::off_design(model, &lpt_duct.total, &bypass_duct.total, &sizing.mixer)?
             }
         };

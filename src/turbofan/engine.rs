@@ -30,8 +30,8 @@ use nalgebra::DVector;
 use serde::Serialize;
 
 use super::cycle::{
-    CompressorStage, CycleInput, CycleState, Elements, Mode, Sizing, StagePoint, StageSchedule,
-    TurbineStage,
+    CompressorStage, CycleInput, CycleState, Elements, Sizing, SizingMode, StagePoint,
+    StageSchedule, TurbineStage,
 };
 use super::definition::{
     AirflowSizing, AltitudeKind, BypassSizing, CompressorDefinition, EngineDefinition,
@@ -504,7 +504,7 @@ impl Turbofan {
                 definition: &definition,
                 turbine_pressure_ratios: [x[2], x[3]],
             };
-            elements.run(&model, Mode::Design, &input, &schedule)
+            elements.run(&model, SizingMode::Design, &input, &schedule)
         };
         let residuals = |x: &DVector<f64>, f: &mut DVector<f64>| -> TurbofanResult<()> {
             let state = run(x)?;
@@ -710,7 +710,7 @@ impl Turbofan {
             rlines: [x[4], x[5], x[6]],
             turbine_pressure_ratios: [x[7], x[8]],
         };
-        let mode = Mode::OffDesign {
+        let mode = SizingMode::OffDesign {
             sizing: &self.sizing,
             statics,
         };
