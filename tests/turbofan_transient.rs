@@ -36,8 +36,8 @@ fn throttle_step_spools_up_with_a_physical_time_constant() {
     }
     let end = transient.speeds_rpm();
     let spools = [
-        ("N1", start.n1_rpm, target.n1_rpm, end[0], 0),
-        ("N2", start.n2_rpm, target.n2_rpm, end[1], 1),
+        ("N1", start.n1_rpm, target.n1_rpm, end.low, 0),
+        ("N2", start.n2_rpm, target.n2_rpm, end.high, 1),
     ];
     for (name, from, to, end, index) in spools {
         let speed = |s: &tbcc::turbofan::transient::TransientSample| {

@@ -55,7 +55,7 @@ use crate::ramjet::{RamjetError, RamjetSolution};
 use crate::turbofan::cycle::CycleState;
 use crate::turbofan::definition::AltitudeKind;
 use crate::turbofan::transient::Transient;
-use crate::turbofan::{OffDesignSolver, OperatingPoint, PowerSetting, TurbofanError};
+use crate::turbofan::{OffDesignSolver, OperatingPoint, PowerSetting, SpoolPair, TurbofanError};
 
 /// Time constant of the spool run-down after shutdown, s (assumed).
 pub const SPOOL_RUNDOWN_TIME: f64 = 3.0;
@@ -146,7 +146,7 @@ struct TurbofanState {
     /// Spool dynamics; `None` until trimmed (start, relight, or after a failure).
     transient: Option<Transient>,
     /// Spool speeds, rpm (run down while shut down).
-    speeds: [f64; 2],
+    speeds: SpoolPair<f64>,
     /// Corrected airflow demand at the fan face, kg/s (for the next sub-step's inlet).
     corrected_demand: f64,
     /// Reheat manifold fill, 0 empty to 1 full (lit).
@@ -222,7 +222,7 @@ impl TurbofanState {
         // The steady solver's warm start follows the transient, for the next trim.
         self.steady.set_start(&point, unknowns);
         // The speeds the flow was balanced at (the transient has moved on by dt).
-        self.speeds = [unknowns[2], unknowns[3]];
+        self.speeds = unknowns.speeds;
         let surge_margin = engine
             .compressor_operations(&cycle, unknowns)?
             .iter()
@@ -474,8 +474,8 @@ impl EngineState {
             pt2: inlet.engine_face.total_pressure(),
             mass_flow_ratio: inlet.mass_flow_ratio.unwrap_or(0.0),
             inlet_unstarted: inlet.unstart,
-            n1: 100.0 * self.turbofan.speeds[0] / plant.design_speeds[0],
-            n2: 100.0 * self.turbofan.speeds[1] / plant.design_speeds[1],
+            n1: 100.0 * self.turbofan.speeds.low / plant.design_speeds.low,
+            n2: 100.0 * self.turbofan.speeds.high / plant.design_speeds.high,
             turbofan_tt4,
             surge_margin: turbofan.as_ref().map_or(0.0, |t| t.surge_margin),
             ramjet_tt4: ramjet

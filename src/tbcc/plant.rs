@@ -29,7 +29,7 @@ use crate::installation::{
 };
 use crate::ramjet::Ramjet;
 use crate::turbofan::definition::{AirflowSizing, AltitudeKind, EngineDefinition};
-use crate::turbofan::{OffDesignSolver, PowerSetting, Turbofan};
+use crate::turbofan::{OffDesignSolver, PowerSetting, SpoolPair, Turbofan};
 
 /// Flight Mach number of the sizing point.
 pub const SIZING_MACH: f64 = 2.5;
@@ -82,7 +82,7 @@ pub struct Plant {
     /// The turbofan's off-design solver at its design point, where every start begins.
     pub design_solver: OffDesignSolver,
     /// Design spool speeds N1, N2, rpm (100 %).
-    pub design_speeds: [f64; 2],
+    pub design_speeds: SpoolPair<f64>,
 }
 
 impl Plant {
@@ -159,11 +159,7 @@ impl Plant {
         let supply = inlet.solve(&flight, EngineDemand::Critical)?;
         let (ramjet, shared_nozzle) =
             size_ramjet_and_nozzle(gas_model, &inlet, &supply, SIZING_COMBUSTOR_ENTRY_MACH)?;
-        let spools = &turbofan.definition().spools;
-        let design_speeds = [
-            spools.low_pressure.design_speed_rpm,
-            spools.high_pressure.design_speed_rpm,
-        ];
+        let design_speeds = turbofan.definition().design_speeds();
         Ok(Plant {
             turbofan,
             inlet,

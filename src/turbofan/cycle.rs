@@ -35,8 +35,9 @@ use crate::cycle::SizedStation;
 use crate::gas::{FlowStation, GasModel, GasResult, Nozzle, StaticState};
 use serde::Serialize;
 
-use super::definition::EngineDefinition;
+use super::definition::{EngineDefinition, SpoolDefinition};
 use super::error::TurbofanResult;
+use super::unknowns::SpoolPair;
 
 /// Element exits whose flow area is sized at design.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -230,8 +231,7 @@ pub(crate) struct Elements {
     hpt_cooling_entry: f64,
     lpt_cooling_entry: f64,
     gross_thrust_coefficient: f64,
-    pub lp_shaft: Shaft,
-    pub hp_shaft: Shaft,
+    shafts: SpoolPair<Shaft>,
 }
 
 impl Elements {
@@ -259,15 +259,15 @@ impl Elements {
             exit_machs[exit as usize] = mach;
         }
         let b = &d.bleeds;
-        let offtake = |power: f64| {
-            if d.spools.offtake_in_power_balance {
-                power
+        let spools = d.spools.pair();
+        let shaft = |spool: SpoolDefinition| {
+            let offtake = if d.spools.offtake_in_power_balance {
+                spool.power_offtake_w
             } else {
                 0.0
-            }
+            };
+            Shaft::new(spool.mechanical_efficiency, offtake)
         };
-        let lp = &d.spools.low_pressure;
-        let hp = &d.spools.high_pressure;
         Ok(Elements {
             exit_machs,
             splitter_machs: (d.splitter.core_exit_mach, d.splitter.bypass_exit_mach),
@@ -296,8 +296,10 @@ impl Elements {
             hpt_cooling_entry: b.hpt_cooling_entry_pressure_fraction,
             lpt_cooling_entry: b.lpt_cooling_entry_pressure_fraction,
             gross_thrust_coefficient: d.nozzle.gross_thrust_coefficient,
-            lp_shaft: Shaft::new(lp.mechanical_efficiency, offtake(lp.power_offtake_w))?,
-            hp_shaft: Shaft::new(hp.mechanical_efficiency, offtake(hp.power_offtake_w))?,
+            shafts: SpoolPair {
+                low: shaft(spools.low)?,
+                high: shaft(spools.high)?,
+            },
         })
     }
 
@@ -515,14 +517,21 @@ impl Elements {
         })
     }
 
-    /// HP and LP spool power balances.
-    pub(crate) fn spool_balances(&self, state: &CycleState) -> TurbofanResult<[ShaftBalance; 2]> {
-        Ok([
-            self.hp_shaft
-                .balance(&[state.hpt.power], &[state.hpc.power])?,
-            self.lp_shaft
+    /// The power balance of each spool.
+    pub(crate) fn spool_balances(
+        &self,
+        state: &CycleState,
+    ) -> TurbofanResult<SpoolPair<ShaftBalance>> {
+        Ok(SpoolPair {
+            low: self
+                .shafts
+                .low
                 .balance(&[state.lpt.power], &[state.fan.power, state.lpc.power])?,
-        ])
+            high: self
+                .shafts
+                .high
+                .balance(&[state.hpt.power], &[state.hpc.power])?,
+        })
     }
 }
 

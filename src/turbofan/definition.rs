@@ -15,6 +15,7 @@ use serde::{Deserialize, Serialize};
 
 use super::error::TurbofanError;
 use super::map::Interpolation;
+use super::unknowns::SpoolPair;
 
 /// How an altitude is measured.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -223,6 +224,16 @@ pub struct Spools {
     pub offtake_in_power_balance: bool,
 }
 
+impl Spools {
+    /// The two spools' definitions as a spool pair.
+    pub fn pair(&self) -> SpoolPair<SpoolDefinition> {
+        SpoolPair {
+            low: self.low_pressure,
+            high: self.high_pressure,
+        }
+    }
+}
+
 /// Power-setting schedule: throttle 0..1 between idle and maximum dry Tt4, afterburner
 /// 0..1 between its lowest and highest exit temperature.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -325,6 +336,11 @@ pub struct EngineDefinition {
 }
 
 impl EngineDefinition {
+    /// Design spool speeds N1 (low) and N2 (high), rpm (100 %).
+    pub fn design_speeds(&self) -> SpoolPair<f64> {
+        self.spools.pair().map(|spool| spool.design_speed_rpm)
+    }
+
     /// Parses a definition from JSON.
     pub fn from_json_str(json: &str) -> Result<EngineDefinition, TurbofanError> {
         Ok(serde_json::from_str(json)?)

@@ -49,22 +49,11 @@ use crate::error::RangeError;
 use crate::gas::{FlowStation, Fuel, GasModel};
 use crate::solver::{NewtonOptions, NewtonSolver, SolveError, SolveReport};
 
-/// Number of off-design unknowns.
-pub const OFF_DESIGN_UNKNOWNS: usize = 9;
-
-/// The off-design unknowns, in order.
-pub const UNKNOWN_NAMES: [&str; OFF_DESIGN_UNKNOWNS] = [
-    "airflow W, kg/s",
-    "bypass ratio",
-    "N1, rpm",
-    "N2, rpm",
-    "fan R-line",
-    "LPC R-line",
-    "HPC R-line",
-    "HPT pressure ratio",
-    "LPT pressure ratio",
-];
-const DESIGN_UNKNOWNS: usize = 4;
+use super::unknowns::{
+    entries, Bounds, CompressorSet, DesignResiduals, DesignUnknowns, FlowResiduals, Layout,
+    OffDesignResiduals, OffDesignUnknowns, SolverVector, SpoolPair, TurbineSet,
+    OFF_DESIGN_UNKNOWN_NAMES,
+};
 
 /// Highest flight Mach number accepted.
 pub const MAX_FLIGHT_MACH: f64 = 3.5;
@@ -144,7 +133,7 @@ pub struct Performance {
 }
 
 impl Performance {
-    fn from_state(state: &CycleState, n1: f64, n2: f64) -> Performance {
+    fn from_state(state: &CycleState, speeds: SpoolPair<f64>) -> Performance {
         let net = state.net_thrust();
         let fuel = state.fuel_flow();
         let [fan, lpc, hpc, hpt, lpt] = state.stages;
@@ -171,8 +160,8 @@ impl Performance {
             tt_mixer_k: state.mixer.exit.total.total_temperature(),
             tt7_k: state.afterburner.exit.total.total_temperature(),
             mixer_extraction_ratio: state.mixer.extraction_ratio,
-            n1_rpm: n1,
-            n2_rpm: n2,
+            n1_rpm: speeds.low,
+            n2_rpm: speeds.high,
             fan_pressure_ratio: fan.pressure_ratio,
             lpc_pressure_ratio: lpc.pressure_ratio,
             hpc_pressure_ratio: hpc.pressure_ratio,
@@ -243,14 +232,15 @@ pub struct OffDesignSolution {
 #[derive(Debug, Clone, Serialize, serde::Deserialize)]
 pub struct OffDesignSolver {
     newton: NewtonSolver,
+    /// The iterate, as the solver's vector.
     unknowns: DVector<f64>,
-    converged: DVector<f64>,
+    converged: OffDesignUnknowns<f64>,
     converged_point: OperatingPoint,
 }
 
 impl OffDesignSolver {
-    /// The last converged unknowns [W, BPR, N1, N2, R_fan, R_lpc, R_hpc, PR_hpt, PR_lpt].
-    pub fn converged_unknowns(&self) -> &DVector<f64> {
+    /// The last converged unknowns.
+    pub fn converged_unknowns(&self) -> &OffDesignUnknowns<f64> {
         &self.converged
     }
 
@@ -261,8 +251,8 @@ impl OffDesignSolver {
 
     /// Starts the next solve from `unknowns` converged at `point` (e.g. a solution
     /// kept elsewhere).
-    pub fn set_start(&mut self, point: &OperatingPoint, unknowns: &DVector<f64>) {
-        self.converged.copy_from(unknowns);
+    pub fn set_start(&mut self, point: &OperatingPoint, unknowns: &OffDesignUnknowns<f64>) {
+        self.converged = *unknowns;
         self.converged_point = *point;
         self.newton.reset_jacobian();
     }
@@ -275,7 +265,7 @@ pub struct Turbofan {
     elements: Elements,
     maps: Maps,
     sizing: Sizing,
-    design_unknowns: DVector<f64>,
+    design_unknowns: OffDesignUnknowns<f64>,
     design_performance: Performance,
     design_point: OperatingPoint,
 }
@@ -283,7 +273,7 @@ pub struct Turbofan {
 /// Fixed pressure ratios and efficiencies (design).
 struct DesignSchedule<'a> {
     definition: &'a EngineDefinition,
-    turbine_pressure_ratios: [f64; 2],
+    turbine_pressure_ratios: TurbineSet<f64>,
 }
 
 fn fixed(c: &CompressorDefinition) -> StagePoint {
@@ -306,8 +296,8 @@ impl StageSchedule for DesignSchedule<'_> {
 
     fn turbine(&self, stage: TurbineStage, _: &FlowStation) -> TurbofanResult<StagePoint> {
         let (definition, pressure_ratio) = match stage {
-            TurbineStage::Hpt => (&self.definition.hpt, self.turbine_pressure_ratios[0]),
-            TurbineStage::Lpt => (&self.definition.lpt, self.turbine_pressure_ratios[1]),
+            TurbineStage::Hpt => (&self.definition.hpt, self.turbine_pressure_ratios.hpt),
+            TurbineStage::Lpt => (&self.definition.lpt, self.turbine_pressure_ratios.lpt),
         };
         Ok(StagePoint {
             pressure_ratio,
@@ -320,9 +310,7 @@ impl StageSchedule for DesignSchedule<'_> {
 /// Map lookups at the off-design unknowns.
 struct MapSchedule<'a> {
     maps: &'a Maps,
-    speeds: [f64; 2],
-    rlines: [f64; 3],
-    turbine_pressure_ratios: [f64; 2],
+    unknowns: &'a OffDesignUnknowns<f64>,
 }
 
 impl StageSchedule for MapSchedule<'_> {
@@ -331,10 +319,11 @@ impl StageSchedule for MapSchedule<'_> {
         stage: CompressorStage,
         inlet: &FlowStation,
     ) -> TurbofanResult<StagePoint> {
+        let OffDesignUnknowns { speeds, rlines, .. } = self.unknowns;
         let (map, speed, rline) = match stage {
-            CompressorStage::Fan => (&self.maps.fan, self.speeds[0], self.rlines[0]),
-            CompressorStage::Lpc => (&self.maps.lpc, self.speeds[0], self.rlines[1]),
-            CompressorStage::Hpc => (&self.maps.hpc, self.speeds[1], self.rlines[2]),
+            CompressorStage::Fan => (&self.maps.fan, speeds.low, rlines.fan),
+            CompressorStage::Lpc => (&self.maps.lpc, speeds.low, rlines.lpc),
+            CompressorStage::Hpc => (&self.maps.hpc, speeds.high, rlines.hpc),
         };
         let point = map.lookup(corrected_speed(inlet, speed), rline)?;
         Ok(StagePoint {
@@ -345,17 +334,14 @@ impl StageSchedule for MapSchedule<'_> {
     }
 
     fn turbine(&self, stage: TurbineStage, inlet: &FlowStation) -> TurbofanResult<StagePoint> {
+        let OffDesignUnknowns {
+            speeds,
+            turbine_pressure_ratios: ratios,
+            ..
+        } = self.unknowns;
         let (map, speed, pressure_ratio) = match stage {
-            TurbineStage::Hpt => (
-                &self.maps.hpt,
-                self.speeds[1],
-                self.turbine_pressure_ratios[0],
-            ),
-            TurbineStage::Lpt => (
-                &self.maps.lpt,
-                self.speeds[0],
-                self.turbine_pressure_ratios[1],
-            ),
+            TurbineStage::Hpt => (&self.maps.hpt, speeds.high, ratios.hpt),
+            TurbineStage::Lpt => (&self.maps.lpt, speeds.low, ratios.lpt),
         };
         let point = map.lookup(referred_speed(inlet, speed), pressure_ratio)?;
         Ok(StagePoint {
@@ -476,60 +462,85 @@ impl Turbofan {
             BypassSizing::MixerExtractionRatio(_) => 2.0,
             BypassSizing::BypassRatio(ratio) => ratio,
         };
-        let mut unknowns = DVector::from_vec(vec![airflow_guess, bypass_guess, 2.0, 4.0]);
-        let mut newton = NewtonSolver::new(
-            DESIGN_UNKNOWNS,
-            NewtonOptions {
+        let bounds = Bounds {
+            lower: DesignUnknowns {
+                airflow: 1e-3,
+                bypass_ratio: 0.01,
+                turbine_pressure_ratios: TurbineSet {
+                    hpt: 1.01,
+                    lpt: 1.01,
+                },
+            },
+            upper: DesignUnknowns {
+                airflow: 1e4,
+                bypass_ratio: 50.0,
+                turbine_pressure_ratios: TurbineSet {
+                    hpt: 30.0,
+                    lpt: 30.0,
+                },
+            },
+            typical: DesignUnknowns {
+                airflow: airflow_guess,
+                bypass_ratio: 1.0,
+                turbine_pressure_ratios: TurbineSet { hpt: 2.0, lpt: 3.0 },
+            },
+        };
+        let mut newton = bounds
+            .solver(NewtonOptions {
                 max_step_fraction: 0.3,
                 max_iterations: 100,
                 ..NewtonOptions::default()
-            },
-        );
-        newton
-            .set_limits::<TurbofanError>(
-                &[1e-3, 0.01, 1.01, 1.01],
-                &[1e4, 50.0, 30.0, 30.0],
-                &[airflow_guess, 1.0, 2.0, 3.0],
-            )
+            })
             .map_err(|e| TurbofanError::from_solve("design balance setup", e))?;
-        let run = |x: &DVector<f64>| -> TurbofanResult<CycleState> {
+        let mut unknowns = DesignUnknowns {
+            airflow: airflow_guess,
+            bypass_ratio: bypass_guess,
+            turbine_pressure_ratios: TurbineSet { hpt: 2.0, lpt: 4.0 },
+        }
+        .to_vector();
+        let run = |x: &DesignUnknowns<f64>| -> TurbofanResult<CycleState> {
             let input = CycleInput {
-                free_stream: free_stream.with_mass_flow(x[0])?,
+                free_stream: free_stream.with_mass_flow(x.airflow)?,
                 ram_recovery,
-                bypass_ratio: x[1],
+                bypass_ratio: x.bypass_ratio,
                 tt4,
                 reheat,
             };
             let schedule = DesignSchedule {
                 definition: &definition,
-                turbine_pressure_ratios: [x[2], x[3]],
+                turbine_pressure_ratios: x.turbine_pressure_ratios,
             };
             elements.run(&model, SizingMode::Design, &input, &schedule)
         };
         let residuals = |x: &DVector<f64>, f: &mut DVector<f64>| -> TurbofanResult<()> {
-            let state = run(x)?;
-            f[0] = match definition.airflow_sizing {
-                AirflowSizing::NetThrustN(thrust) => (state.net_thrust() - thrust) / thrust,
-                AirflowSizing::AirflowKgS(airflow) => (x[0] - airflow) / airflow,
-            };
-            f[1] = match definition.bypass_sizing {
-                BypassSizing::MixerExtractionRatio(ratio) => {
-                    (state.mixer.extraction_ratio - ratio) / ratio
-                }
-                BypassSizing::BypassRatio(ratio) => x[1] - ratio,
-            };
-            let [hp, lp] = elements.spool_balances(&state)?;
-            f[2] = hp.residual;
-            f[3] = lp.residual;
+            let x = DesignUnknowns::from_vector(x);
+            let state = run(&x)?;
+            let spools = elements.spool_balances(&state)?;
+            DesignResiduals {
+                airflow_sizing: match definition.airflow_sizing {
+                    AirflowSizing::NetThrustN(thrust) => (state.net_thrust() - thrust) / thrust,
+                    AirflowSizing::AirflowKgS(airflow) => (x.airflow - airflow) / airflow,
+                },
+                bypass_sizing: match definition.bypass_sizing {
+                    BypassSizing::MixerExtractionRatio(ratio) => {
+                        (state.mixer.extraction_ratio - ratio) / ratio
+                    }
+                    BypassSizing::BypassRatio(ratio) => x.bypass_ratio - ratio,
+                },
+                high_spool_power: spools.high.residual,
+                low_spool_power: spools.low.residual,
+            }
+            .write(f.as_mut_slice());
             Ok(())
         };
         newton
             .solve(residuals, &mut unknowns)
             .map_err(|e| TurbofanError::from_solve("design balance", e))?;
+        let unknowns = DesignUnknowns::from_vector(&unknowns);
         let state = run(&unknowns)?;
         let sizing = Sizing::from_design(&state);
-        let lp_speed = definition.spools.low_pressure.design_speed_rpm;
-        let hp_speed = definition.spools.high_pressure.design_speed_rpm;
+        let speeds = definition.design_speeds();
+        let (lp_speed, hp_speed) = (speeds.low, speeds.high);
         let [_, _, _, hpt_point, lpt_point] = state.stages;
         let maps = Maps {
             fan: load_compressor(
@@ -570,18 +581,18 @@ impl Turbofan {
                 lpt_point,
             )?,
         };
-        let design_unknowns = DVector::from_vec(vec![
-            unknowns[0],
-            unknowns[1],
-            lp_speed,
-            hp_speed,
-            maps.fan.map().design_point().rline,
-            maps.lpc.map().design_point().rline,
-            maps.hpc.map().design_point().rline,
-            unknowns[2],
-            unknowns[3],
-        ]);
-        let design_performance = Performance::from_state(&state, lp_speed, hp_speed);
+        let design_unknowns = OffDesignUnknowns {
+            airflow: unknowns.airflow,
+            bypass_ratio: unknowns.bypass_ratio,
+            speeds,
+            rlines: CompressorSet {
+                fan: maps.fan.map().design_point().rline,
+                lpc: maps.lpc.map().design_point().rline,
+                hpc: maps.hpc.map().design_point().rline,
+            },
+            turbine_pressure_ratios: unknowns.turbine_pressure_ratios,
+        };
+        let design_performance = Performance::from_state(&state, speeds);
         let design_point = OperatingPoint {
             flight: definition.design_flight,
             tt4_k: tt4,
@@ -626,7 +637,7 @@ impl Turbofan {
     }
 
     /// The off-design unknowns at the design point.
-    pub fn design_unknowns(&self) -> &DVector<f64> {
+    pub fn design_unknowns(&self) -> &OffDesignUnknowns<f64> {
         &self.design_unknowns
     }
 
@@ -634,58 +645,55 @@ impl Turbofan {
     /// to 20 % of each unknown, bounds that keep the maps' extrapolation moderate.
     pub fn off_design_solver(&self) -> OffDesignSolver {
         let mut newton = NewtonSolver::new(
-            OFF_DESIGN_UNKNOWNS,
+            OffDesignUnknowns::<f64>::LEN,
             NewtonOptions {
                 max_step_fraction: 0.2,
                 max_iterations: 60,
                 ..NewtonOptions::default()
             },
         );
-        let (lower, upper, typical) = self.limits();
         // The bounds are finite and ordered by construction.
-        let _ = newton.set_limits::<TurbofanError>(&lower, &upper, &typical);
+        let _ = self.limits().set_on::<TurbofanError>(&mut newton);
         OffDesignSolver {
             newton,
-            unknowns: self.design_unknowns.clone(),
-            converged: self.design_unknowns.clone(),
+            unknowns: self.design_unknowns.to_vector(),
+            converged: self.design_unknowns,
             converged_point: self.design_point,
         }
     }
 
     /// Bounds and typical magnitudes of the off-design unknowns.
-    pub(crate) fn limits(
-        &self,
-    ) -> (
-        [f64; OFF_DESIGN_UNKNOWNS],
-        [f64; OFF_DESIGN_UNKNOWNS],
-        [f64; OFF_DESIGN_UNKNOWNS],
-    ) {
+    pub(crate) fn limits(&self) -> Bounds<OffDesignUnknowns<f64>> {
         let d = &self.design_unknowns;
-        (
-            [
-                1e-3 * d[0],
-                0.02,
-                0.05 * d[2],
-                0.05 * d[3],
-                0.0,
-                0.0,
-                0.0,
-                1.001,
-                1.001,
-            ],
-            [
-                10.0 * d[0],
-                50.0,
-                1.6 * d[2],
-                1.6 * d[3],
-                4.0,
-                4.0,
-                4.0,
-                30.0,
-                30.0,
-            ],
-            [d[0], d[1], d[2], d[3], 1.0, 1.0, 1.0, d[7], d[8]],
-        )
+        let rlines = |value| CompressorSet {
+            fan: value,
+            lpc: value,
+            hpc: value,
+        };
+        let turbines = |value| TurbineSet {
+            hpt: value,
+            lpt: value,
+        };
+        Bounds {
+            lower: OffDesignUnknowns {
+                airflow: 1e-3 * d.airflow,
+                bypass_ratio: 0.02,
+                speeds: d.speeds.map(|n| 0.05 * n),
+                rlines: rlines(0.0),
+                turbine_pressure_ratios: turbines(1.001),
+            },
+            upper: OffDesignUnknowns {
+                airflow: 10.0 * d.airflow,
+                bypass_ratio: 50.0,
+                speeds: d.speeds.map(|n| 1.6 * n),
+                rlines: rlines(4.0),
+                turbine_pressure_ratios: turbines(30.0),
+            },
+            typical: OffDesignUnknowns {
+                rlines: rlines(1.0),
+                ..*d
+            },
+        }
     }
 
     /// The element chain at off-design unknowns `x`, with statics at every exit or not.
@@ -694,21 +702,19 @@ impl Turbofan {
         free_stream: &FreeStream,
         ram_recovery: f64,
         point: &OperatingPoint,
-        x: &DVector<f64>,
+        x: &OffDesignUnknowns<f64>,
         statics: bool,
     ) -> TurbofanResult<CycleState> {
         let input = CycleInput {
-            free_stream: free_stream.with_mass_flow(x[0])?,
+            free_stream: free_stream.with_mass_flow(x.airflow)?,
             ram_recovery,
-            bypass_ratio: x[1],
+            bypass_ratio: x.bypass_ratio,
             tt4: point.tt4_k,
             reheat: reheat(point.afterburner_temperature_k),
         };
         let schedule = MapSchedule {
             maps: &self.maps,
-            speeds: [x[2], x[3]],
-            rlines: [x[4], x[5], x[6]],
-            turbine_pressure_ratios: [x[7], x[8]],
+            unknowns: x,
         };
         let mode = SizingMode::OffDesign {
             sizing: &self.sizing,
@@ -719,7 +725,7 @@ impl Turbofan {
 
     /// Residuals of the off-design balance at `state`, except the spool balances (the
     /// transient integrates those): nozzle throat, mixer, map flows.
-    pub(crate) fn flow_residuals(&self, state: &CycleState) -> [f64; 7] {
+    pub(crate) fn flow_residuals(&self, state: &CycleState) -> FlowResiduals<f64> {
         let scheduled_throat = self.sizing.nozzle_throat_area
             * (state.afterburner.exit.total.total_temperature()
                 / self.sizing.nozzle_design_temperature)
@@ -728,19 +734,23 @@ impl Turbofan {
             let map = state.stages[stage].map_flow.unwrap_or(actual);
             (actual - map) / map
         };
-        [
-            (state.nozzle.throat_area() - scheduled_throat) / scheduled_throat,
-            state.mixer.static_pressure_residual,
-            map_residual(state.fan.corrected_flow, 0),
-            map_residual(state.lpc.corrected_flow, 1),
-            map_residual(state.hpc.corrected_flow, 2),
-            map_residual(state.hpt.flow_parameter, 3),
-            map_residual(state.lpt.flow_parameter, 4),
-        ]
+        FlowResiduals {
+            nozzle_throat: (state.nozzle.throat_area() - scheduled_throat) / scheduled_throat,
+            mixer_static_pressure: state.mixer.static_pressure_residual,
+            compressor_flows: CompressorSet {
+                fan: map_residual(state.fan.corrected_flow, 0),
+                lpc: map_residual(state.lpc.corrected_flow, 1),
+                hpc: map_residual(state.hpc.corrected_flow, 2),
+            },
+            turbine_flows: TurbineSet {
+                hpt: map_residual(state.hpt.flow_parameter, 3),
+                lpt: map_residual(state.lpt.flow_parameter, 4),
+            },
+        }
     }
 
-    /// Net powers of the HP and LP spools (W; positive accelerates).
-    pub(crate) fn spool_net_powers(&self, state: &CycleState) -> TurbofanResult<[f64; 2]> {
+    /// Net power of each spool (W; positive accelerates).
+    pub(crate) fn spool_net_powers(&self, state: &CycleState) -> TurbofanResult<SpoolPair<f64>> {
         Ok(self.elements.spool_balances(state)?.map(|b| b.net_power))
     }
 
@@ -768,23 +778,27 @@ impl Turbofan {
             RangeError::check("afterburner exit temperature, K", t, 200.0, 2600.0)?;
         }
         let (free_stream, ram_recovery) = self.flight_state(point)?;
-        solver.unknowns.copy_from(&solver.converged);
+        solver.converged.write(solver.unknowns.as_mut_slice());
         let residuals = |x: &DVector<f64>, f: &mut DVector<f64>| -> TurbofanResult<()> {
-            let state = self.evaluate(&free_stream, ram_recovery, point, x, false)?;
-            let flows = self.flow_residuals(&state);
-            let spools = self.elements.spool_balances(&state)?.map(|b| b.residual);
-            for (i, value) in flows.iter().chain(spools.iter()).enumerate() {
-                f[i] = *value;
+            let x = OffDesignUnknowns::from_vector(x);
+            let state = self.evaluate(&free_stream, ram_recovery, point, &x, false)?;
+            let spools = self.elements.spool_balances(&state)?;
+            OffDesignResiduals {
+                flow: self.flow_residuals(&state),
+                high_spool_power: spools.high.residual,
+                low_spool_power: spools.low.residual,
             }
+            .write(f.as_mut_slice());
             Ok(())
         };
-        let report = match solver.newton.solve(residuals, &mut solver.unknowns) {
+        let report = solver.newton.solve(residuals, &mut solver.unknowns);
+        let unknowns = OffDesignUnknowns::from_vector(&solver.unknowns);
+        let report = match report {
             Ok(report) => report,
-            Err(error) => return Err(self.named_failure(error, &solver.unknowns)),
+            Err(error) => return Err(self.named_failure(error, &unknowns)),
         };
-        let solution =
-            self.solution(&free_stream, ram_recovery, point, &solver.unknowns, report)?;
-        solver.converged.copy_from(&solver.unknowns);
+        let solution = self.solution(&free_stream, ram_recovery, point, &unknowns, report)?;
+        solver.converged = unknowns;
         solver.converged_point = *point;
         Ok(solution)
     }
@@ -794,16 +808,17 @@ impl Turbofan {
     fn named_failure(
         &self,
         error: SolveError<TurbofanError>,
-        best: &DVector<f64>,
+        best: &OffDesignUnknowns<f64>,
     ) -> TurbofanError {
         if let SolveError::NotConverged { .. } = error {
-            let (lower, upper, _) = self.limits();
-            for (i, name) in UNKNOWN_NAMES.iter().enumerate() {
+            let Bounds { lower, upper, .. } = self.limits().map(|b| entries(&b));
+            let names = entries(&OFF_DESIGN_UNKNOWN_NAMES);
+            for (i, (quantity, value)) in names.into_iter().zip(entries(best)).enumerate() {
                 let margin = 1e-9 * (upper[i] - lower[i]);
-                if best[i] <= lower[i] + margin || best[i] >= upper[i] - margin {
+                if value <= lower[i] + margin || value >= upper[i] - margin {
                     return TurbofanError::OutOfRange(RangeError {
-                        quantity: name,
-                        value: best[i],
+                        quantity,
+                        value,
                         min: lower[i],
                         max: upper[i],
                     });
@@ -819,12 +834,12 @@ impl Turbofan {
         free_stream: &FreeStream,
         ram_recovery: f64,
         point: &OperatingPoint,
-        x: &DVector<f64>,
+        x: &OffDesignUnknowns<f64>,
         report: SolveReport,
     ) -> TurbofanResult<OffDesignSolution> {
         let state = self.evaluate(free_stream, ram_recovery, point, x, false)?;
-        let performance = Performance::from_state(&state, x[2], x[3]);
-        let [fan, lpc, hpc] = self.compressor_operations(&state, x)?;
+        let performance = Performance::from_state(&state, x.speeds);
+        let CompressorSet { fan, lpc, hpc } = self.compressor_operations(&state, x)?;
         let limits = &self.definition.limits;
         Ok(OffDesignSolution {
             point: *point,
@@ -837,9 +852,9 @@ impl Turbofan {
                 tt4: performance.tt4_k > limits.max_tt4_k,
                 tt2: performance.tt2_k > limits.max_tt2_k,
                 compressor_stall: [
-                    (&self.maps.fan, x[4]),
-                    (&self.maps.lpc, x[5]),
-                    (&self.maps.hpc, x[6]),
+                    (&self.maps.fan, x.rlines.fan),
+                    (&self.maps.lpc, x.rlines.lpc),
+                    (&self.maps.hpc, x.rlines.hpc),
                 ]
                 .iter()
                 .any(|(map, rline)| *rline < map.map().stall_rline()),
@@ -855,8 +870,8 @@ impl Turbofan {
     pub fn compressor_operations(
         &self,
         state: &CycleState,
-        x: &DVector<f64>,
-    ) -> TurbofanResult<[CompressorOperation; 3]> {
+        x: &OffDesignUnknowns<f64>,
+    ) -> TurbofanResult<CompressorSet<CompressorOperation>> {
         let operation = |map: &ScaledCompressorMap,
                          inlet: &FlowStation,
                          speed: f64,
@@ -875,18 +890,34 @@ impl Turbofan {
                 surge_margin_constant_flow: constant_flow,
             })
         };
-        Ok([
-            operation(&self.maps.fan, &state.inlet_duct.total, x[2], x[4])?,
-            operation(&self.maps.lpc, &state.core_duct.total, x[2], x[5])?,
-            operation(&self.maps.hpc, &state.lpc_duct.total, x[3], x[6])?,
-        ])
+        let OffDesignUnknowns { speeds, rlines, .. } = x;
+        Ok(CompressorSet {
+            fan: operation(
+                &self.maps.fan,
+                &state.inlet_duct.total,
+                speeds.low,
+                rlines.fan,
+            )?,
+            lpc: operation(
+                &self.maps.lpc,
+                &state.core_duct.total,
+                speeds.low,
+                rlines.lpc,
+            )?,
+            hpc: operation(
+                &self.maps.hpc,
+                &state.lpc_duct.total,
+                speeds.high,
+                rlines.hpc,
+            )?,
+        })
     }
 
     /// Every element's state at a solved point, with static states at every exit.
     pub fn cycle_state(
         &self,
         point: &OperatingPoint,
-        unknowns: &DVector<f64>,
+        unknowns: &OffDesignUnknowns<f64>,
     ) -> TurbofanResult<CycleState> {
         let (free_stream, ram_recovery) = self.flight_state(point)?;
         self.evaluate(&free_stream, ram_recovery, point, unknowns, true)

@@ -9,6 +9,7 @@
 //! * [`engine`]: design balance, map scaling, off-design balance with warm starts.
 //! * [`power`]: power setting (throttle, afterburner) and continuation over the envelope.
 //! * [`transient`]: spool dynamics with rotor inertias.
+//! * [`unknowns`]: the named unknowns and residuals of the balances, the spool pair.
 //! * [`error`]: the module's error values.
 //! * [`validation`]: deltas against pyCycle's published case.
 
@@ -19,9 +20,11 @@ pub mod error;
 pub mod map;
 pub mod power;
 pub mod transient;
+pub mod unknowns;
 pub mod validation;
 
 pub use definition::EngineDefinition;
 pub use engine::{OffDesignSolution, OffDesignSolver, OperatingPoint, Performance, Turbofan};
 pub use error::{TurbofanError, TurbofanResult};
 pub use power::PowerSetting;
+pub use unknowns::{OffDesignUnknowns, SpoolPair};

@@ -18,15 +18,12 @@ use nalgebra::DVector;
 use serde::Serialize;
 
 use super::cycle::CycleState;
-use super::engine::{OffDesignSolver, OperatingPoint, Turbofan, OFF_DESIGN_UNKNOWNS};
+use super::engine::{OffDesignSolver, OperatingPoint, Turbofan};
 use super::error::{TurbofanError, TurbofanResult};
+use super::unknowns::{FlowUnknowns, Layout, OffDesignUnknowns, SolverVector, SpoolPair};
 use crate::error::RangeError;
 use crate::solver::{NewtonOptions, NewtonSolver};
 
-/// Flow unknowns of the transient: the off-design unknowns without N1 and N2.
-const FLOW_UNKNOWNS: usize = OFF_DESIGN_UNKNOWNS - 2;
-/// Positions of the flow unknowns among the off-design unknowns.
-const FLOW_INDICES: [usize; FLOW_UNKNOWNS] = [0, 1, 4, 5, 6, 7, 8];
 const RPM_TO_RAD_S: f64 = std::f64::consts::PI / 30.0;
 
 /// One time of a transient.
@@ -47,11 +44,15 @@ pub struct TransientSample {
 #[derive(Debug, Clone, Serialize, serde::Deserialize)]
 pub struct Transient {
     newton: NewtonSolver,
+    /// The flow unknowns, as the solver's vector.
     flow: DVector<f64>,
-    full: DVector<f64>,
-    inertias: [f64; 2],
+    /// The off-design unknowns of the last flow solution.
+    unknowns: OffDesignUnknowns<f64>,
+    /// Rotor polar moments of inertia, kg m^2.
+    inertias: SpoolPair<f64>,
     time_s: f64,
-    speeds: [f64; 2],
+    /// Spool speeds N1, N2, rpm.
+    speeds: SpoolPair<f64>,
 }
 
 impl Turbofan {
@@ -59,39 +60,35 @@ impl Turbofan {
     pub fn transient(&self, steady: &OffDesignSolver) -> TurbofanResult<Transient> {
         let start = steady.converged_unknowns();
         let spools = &self.definition().spools;
-        let inertias = [
-            RangeError::check(
+        let inertias = SpoolPair {
+            low: RangeError::check(
                 "LP rotor inertia, kg m^2",
                 spools.low_pressure.rotor_inertia_kg_m2,
                 f64::MIN_POSITIVE,
                 f64::MAX,
             )?,
-            RangeError::check(
+            high: RangeError::check(
                 "HP rotor inertia, kg m^2",
                 spools.high_pressure.rotor_inertia_kg_m2,
                 f64::MIN_POSITIVE,
                 f64::MAX,
             )?,
-        ];
-        let (lower, upper, typical) = self.limits();
-        let pick = |all: [f64; OFF_DESIGN_UNKNOWNS]| FLOW_INDICES.map(|i| all[i]);
-        let mut newton = NewtonSolver::new(
-            FLOW_UNKNOWNS,
-            NewtonOptions {
+        };
+        let newton = self
+            .limits()
+            .map(|bound| bound.flow())
+            .solver(NewtonOptions {
                 max_step_fraction: 0.2,
                 ..NewtonOptions::default()
-            },
-        );
-        newton
-            .set_limits::<TurbofanError>(&pick(lower), &pick(upper), &pick(typical))
+            })
             .map_err(|e| TurbofanError::from_solve("transient flow balance setup", e))?;
         Ok(Transient {
             newton,
-            flow: DVector::from_iterator(FLOW_UNKNOWNS, FLOW_INDICES.iter().map(|&i| start[i])),
-            full: start.clone(),
+            flow: start.flow().to_vector(),
+            unknowns: *start,
             inertias,
             time_s: 0.0,
-            speeds: [start[2], start[3]],
+            speeds: start.speeds,
         })
     }
 }
@@ -103,12 +100,12 @@ impl Transient {
     }
 
     /// The off-design unknowns of the last flow solution (speeds included).
-    pub fn unknowns(&self) -> &DVector<f64> {
-        &self.full
+    pub fn unknowns(&self) -> &OffDesignUnknowns<f64> {
+        &self.unknowns
     }
 
     /// Spool speeds N1, N2, rpm.
-    pub fn speeds_rpm(&self) -> [f64; 2] {
+    pub fn speeds_rpm(&self) -> SpoolPair<f64> {
         self.speeds
     }
 
@@ -118,8 +115,8 @@ impl Transient {
         &mut self,
         engine: &Turbofan,
         point: &OperatingPoint,
-        speeds: [f64; 2],
-    ) -> TurbofanResult<([f64; 2], f64, f64)> {
+        speeds: SpoolPair<f64>,
+    ) -> TurbofanResult<(SpoolPair<f64>, f64, f64)> {
         let state = self.flow_state(engine, point, speeds)?;
         Ok((
             self.accelerations(engine, &state, speeds)?,
@@ -133,17 +130,17 @@ impl Transient {
         &self,
         engine: &Turbofan,
         state: &CycleState,
-        speeds: [f64; 2],
-    ) -> TurbofanResult<[f64; 2]> {
-        let [hp, lp] = engine.spool_net_powers(state)?;
+        speeds: SpoolPair<f64>,
+    ) -> TurbofanResult<SpoolPair<f64>> {
+        let powers = engine.spool_net_powers(state)?;
         let rate = |power: f64, inertia: f64, speed: f64| {
             let omega = speed * RPM_TO_RAD_S;
             power / (inertia * omega) / RPM_TO_RAD_S
         };
-        Ok([
-            rate(lp, self.inertias[0], speeds[0]),
-            rate(hp, self.inertias[1], speeds[1]),
-        ])
+        Ok(SpoolPair {
+            low: rate(powers.low, self.inertias.low, speeds.low),
+            high: rate(powers.high, self.inertias.high, speeds.high),
+        })
     }
 
     /// One explicit Euler step of `dt_s` (0 to 1 s): the flow balanced at the current
@@ -161,7 +158,7 @@ impl Transient {
         let speeds = self.speeds;
         let state = self.flow_state(engine, point, speeds)?;
         let rate = self.accelerations(engine, &state, speeds)?;
-        self.speeds = [speeds[0] + dt_s * rate[0], speeds[1] + dt_s * rate[1]];
+        self.speeds = speeds.zip(rate, |speed, rate| speed + dt_s * rate);
         self.time_s += dt_s;
         Ok(state)
     }
@@ -179,11 +176,9 @@ impl Transient {
     /// Sets the spool speeds (rpm), e.g. to a steady solution after a failed step.
     pub fn set_start(&mut self, steady: &OffDesignSolver) {
         let start = steady.converged_unknowns();
-        self.full.copy_from(start);
-        for (k, &i) in FLOW_INDICES.iter().enumerate() {
-            self.flow[k] = start[i];
-        }
-        self.speeds = [start[2], start[3]];
+        self.unknowns = *start;
+        start.flow().write(self.flow.as_mut_slice());
+        self.speeds = start.speeds;
         self.newton.reset_jacobian();
     }
 
@@ -192,29 +187,21 @@ impl Transient {
         &mut self,
         engine: &Turbofan,
         point: &OperatingPoint,
-        speeds: [f64; 2],
+        speeds: SpoolPair<f64>,
     ) -> TurbofanResult<CycleState> {
         let (free_stream, ram_recovery) = engine.flight_state(point)?;
-        let full = &mut self.full;
-        full[2] = speeds[0];
-        full[3] = speeds[1];
+        let at_speeds = |flow: &DVector<f64>| {
+            OffDesignUnknowns::from_flow(FlowUnknowns::from_vector(flow), speeds)
+        };
         let residuals = |x: &DVector<f64>, f: &mut DVector<f64>| -> TurbofanResult<()> {
-            for (k, &i) in FLOW_INDICES.iter().enumerate() {
-                full[i] = x[k];
-            }
-            let state = engine.evaluate(&free_stream, ram_recovery, point, full, false)?;
-            for (k, value) in engine.flow_residuals(&state).iter().enumerate() {
-                f[k] = *value;
-            }
+            let state = engine.evaluate(&free_stream, ram_recovery, point, &at_speeds(x), false)?;
+            engine.flow_residuals(&state).write(f.as_mut_slice());
             Ok(())
         };
-        self.newton
-            .solve(residuals, &mut self.flow)
-            .map_err(|e| TurbofanError::from_solve("transient flow balance", e))?;
-        for (k, &i) in FLOW_INDICES.iter().enumerate() {
-            self.full[i] = self.flow[k];
-        }
-        engine.evaluate(&free_stream, ram_recovery, point, &self.full, false)
+        let solved = self.newton.solve(residuals, &mut self.flow);
+        self.unknowns = at_speeds(&self.flow);
+        solved.map_err(|e| TurbofanError::from_solve("transient flow balance", e))?;
+        engine.evaluate(&free_stream, ram_recovery, point, &self.unknowns, false)
     }
 
     /// Advances by `dt_s` at the operating point `point` (its Tt4 and T_ab are the
@@ -228,18 +215,16 @@ impl Transient {
         RangeError::check("time step, s", dt_s, 1e-6, 1.0)?;
         let start = self.speeds;
         let (rate, net_thrust_n, fuel_flow_kg_s) = self.derivatives(engine, point, start)?;
-        let predicted = [start[0] + dt_s * rate[0], start[1] + dt_s * rate[1]];
+        let predicted = start.zip(rate, |speed, rate| speed + dt_s * rate);
         let (corrected, _, _) = self.derivatives(engine, point, predicted)?;
-        self.speeds = [
-            start[0] + 0.5 * dt_s * (rate[0] + corrected[0]),
-            start[1] + 0.5 * dt_s * (rate[1] + corrected[1]),
-        ];
+        let mean_rate = rate.zip(corrected, |rate, corrected| rate + corrected);
+        self.speeds = start.zip(mean_rate, |speed, rates| speed + 0.5 * dt_s * rates);
         let sample = TransientSample {
             time_s: self.time_s,
-            n1_rpm: start[0],
-            n2_rpm: start[1],
-            n1_rate_rpm_s: rate[0],
-            n2_rate_rpm_s: rate[1],
+            n1_rpm: start.low,
+            n2_rpm: start.high,
+            n1_rate_rpm_s: rate.low,
+            n2_rate_rpm_s: rate.high,
             net_thrust_n,
             fuel_flow_kg_s,
         };
