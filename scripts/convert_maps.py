@@ -6,7 +6,7 @@ performance maps as Python modules under ``pycycle/maps/``.  Their headers say t
 Python versions of NPSS map files (axi-5.map, axi-3_2.map, npc01.map, lpt2269.map and the
 maps of the NPSS high-bypass turbofan example, "HBTF").  This script imports those modules
 from the installed package and writes one JSON file per map into
-``fmu/tbcc_engine/resources/maps/``, read by ``src/turbofan/map.rs``.
+``fmu/tbcc_engine/resources/maps/``, read by ``src/turbofan/map/file.rs``.
 
 Each JSON file holds
   * ``source``: package name and version, the module and object, the origin as the
