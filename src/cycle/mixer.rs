@@ -29,7 +29,7 @@
 //! pyCycle through the bypass ratio).
 
 use super::merge::merged_gas;
-use super::sizing::SizedStation;
+use super::sizing::{DesignCarry, SizedStation};
 use crate::gas::solve::illinois;
 use crate::gas::{FlowStation, Gas, GasError, GasModel, GasResult};
 
@@ -68,6 +68,14 @@ impl MixerSolution {
             core: self.core.area,
             bypass: self.bypass.area,
         }
+    }
+}
+
+/// A mixer carries its inlet areas (it always solves their static states).
+impl DesignCarry for MixerSolution {
+    type Carried = MixerAreas;
+    fn carried(&self, _statics: bool) -> MixerAreas {
+        self.areas()
     }
 }
 

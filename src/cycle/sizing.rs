@@ -118,3 +118,24 @@ impl ExitSizing {
         }
     }
 }
+
+/// What an element's design solution carries into its off-design runs (pyCycle: the
+/// design-mode outputs that off-design takes as inputs, the flow areas), with the static
+/// states at the exits solved or not.
+pub trait DesignCarry {
+    /// The carried sizing.
+    type Carried;
+    /// The sizing an off-design run takes from this design solution.
+    fn carried(&self, statics: bool) -> Self::Carried;
+}
+
+/// An element with one sized exit carries that exit's area.
+impl DesignCarry for SizedStation {
+    type Carried = ExitArea;
+    fn carried(&self, statics: bool) -> ExitArea {
+        ExitArea {
+            area: self.area,
+            statics,
+        }
+    }
+}

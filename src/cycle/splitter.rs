@@ -6,7 +6,7 @@
 //! off-design takes those areas. In an off-design cycle the bypass ratio is an unknown
 //! of the balance (pyCycle balances it on the mixer static-pressure match).
 
-use super::sizing::{ExitArea, ExitSizing, SizedStation};
+use super::sizing::{DesignCarry, ExitArea, ExitSizing, SizedStation};
 use crate::gas::error::check_range;
 use crate::gas::{FlowStation, GasResult};
 
@@ -37,6 +37,17 @@ impl SplitterSolution {
         SplitterAreas {
             core: self.core.area.into(),
             bypass: self.bypass.area.into(),
+        }
+    }
+}
+
+/// A splitter carries both exit areas.
+impl DesignCarry for SplitterSolution {
+    type Carried = SplitterAreas;
+    fn carried(&self, statics: bool) -> SplitterAreas {
+        SplitterAreas {
+            core: self.core.carried(statics),
+            bypass: self.bypass.carried(statics),
         }
     }
 }

@@ -25,90 +25,46 @@ use crate::cycle::combustor::{Combustor, CombustorSolution, FuelSchedule};
 use crate::cycle::compressor::{Compressor, CompressorSolution};
 use crate::cycle::duct::Duct;
 use crate::cycle::inlet::{FreeStream, RamRecoveryInlet, RamRecoveryInletSolution};
-use crate::cycle::mixer::{self, MixerAreas, MixerSolution};
+use crate::cycle::mixer::{self, MixerSolution};
 use crate::cycle::nozzle::{self, ExhaustSolution};
 use crate::cycle::shaft::{Shaft, ShaftBalance};
-use crate::cycle::sizing::ExitArea;
-use crate::cycle::splitter::{self, SplitterAreas, SplitterSolution};
+use crate::cycle::sizing::DesignCarry;
+use crate::cycle::splitter::{self, SplitterSolution};
 use crate::cycle::turbine::{self, TurbineSolution};
 use crate::cycle::SizedStation;
 use crate::gas::{FlowStation, GasModel, GasResult, Nozzle, StaticState};
 use serde::Serialize;
 
-use super::definition::{EngineDefinition, SpoolDefinition};
+use super::definition::{DuctDefinition, EngineDefinition, SpoolDefinition};
 use super::error::TurbofanResult;
 use super::unknowns::SpoolPair;
 
-/// Element exits whose flow area is sized at design.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Exit {
-    Inlet,
-    InletDuct,
-    Fan,
-    CoreDuct,
-    Lpc,
-    LpcDuct,
-    Hpc,
-    Bleed,
-    Burner,
-    Hpt,
-    HptDuct,
-    Lpt,
-    LptDuct,
-    BypassDuct,
-    MixerDuct,
-    Afterburner,
-}
-
-/// Number of [`Exit`]s.
-pub(crate) const EXITS: usize = 16;
-
-/// The design sizing carried into off-design.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// The design sizing carried into off-design: the design point's element solutions, from
+/// which each element takes what it declares it carries ([`DesignCarry`]).
+#[derive(Debug, Clone, Copy)]
 pub struct Sizing {
-    /// Exit flow areas indexed by [`Exit`], m^2.
-    exits: [f64; EXITS],
-    /// Splitter core and bypass exit areas, m^2.
-    splitter: (f64, f64),
-    /// Mixer inlet areas, m^2.
-    pub mixer: MixerAreas,
-    /// Design nozzle throat area A8, m^2.
-    pub nozzle_throat_area: f64,
-    /// Nozzle inlet total temperature at design, K (the throat schedule's reference).
-    pub nozzle_design_temperature: f64,
+    design: CycleState,
 }
 
 impl Sizing {
     /// The sizing of a design-mode run.
     pub(crate) fn from_design(state: &CycleState) -> Sizing {
-        let mut exits = [0.0; EXITS];
-        for (exit, area) in [
-            (Exit::Inlet, state.inlet.exit.area),
-            (Exit::InletDuct, state.inlet_duct.area),
-            (Exit::Fan, state.fan.exit.area),
-            (Exit::CoreDuct, state.core_duct.area),
-            (Exit::Lpc, state.lpc.exit.area),
-            (Exit::LpcDuct, state.lpc_duct.area),
-            (Exit::Hpc, state.hpc.exit.area),
-            (Exit::Bleed, state.bleed.exit.area),
-            (Exit::Burner, state.burner.exit.area),
-            (Exit::Hpt, state.hpt.exit.area),
-            (Exit::HptDuct, state.hpt_duct.area),
-            (Exit::Lpt, state.lpt.exit.area),
-            (Exit::LptDuct, state.lpt_duct.area),
-            (Exit::BypassDuct, state.bypass_duct.area),
-            (Exit::MixerDuct, state.mixer_duct.area),
-            (Exit::Afterburner, state.afterburner.exit.area),
-        ] {
-            exits[exit as usize] = area;
-        }
-        Sizing {
-            exits,
-            splitter: (state.splitter.core.area, state.splitter.bypass.area),
-            mixer: state.mixer.areas(),
-            nozzle_throat_area: state.nozzle.throat_area(),
-            nozzle_design_temperature: state.afterburner.exit.total.total_temperature(),
-        }
+        Sizing { design: *state }
+    }
+
+    /// The design point's element solutions.
+    pub fn design_state(&self) -> &CycleState {
+        &self.design
+    }
+
+    /// Design nozzle throat area A8, m^2.
+    pub fn nozzle_throat_area(&self) -> f64 {
+        self.design.nozzle.throat_area()
+    }
+
+    /// Nozzle inlet total temperature at design, K (the throat schedule's reference).
+    pub fn nozzle_design_temperature(&self) -> f64 {
+        self.design.afterburner.exit.total.total_temperature()
     }
 }
 
@@ -210,26 +166,119 @@ impl CycleState {
     }
 }
 
-/// The elements built from a definition.
+/// An element with its design exit Mach number(s).
+#[derive(Debug, Clone)]
+struct Element<E, M = f64> {
+    element: E,
+    design_mach: M,
+}
+
+fn element<E, M>(element: E, design_mach: M) -> Element<E, M> {
+    Element {
+        element,
+        design_mach,
+    }
+}
+
+impl<E, M: Copy> Element<E, M> {
+    /// Runs `design` with the design Mach number, or `off_design` with what the element's
+    /// solution at the design point (`at_design` of the design state) carries.
+    fn run<S: DesignCarry, T>(
+        &self,
+        mode: SizingMode,
+        at_design: impl FnOnce(&CycleState) -> &S,
+        design: impl FnOnce(&E, M) -> GasResult<T>,
+        off_design: impl FnOnce(&E, S::Carried) -> GasResult<T>,
+    ) -> GasResult<T> {
+        match mode {
+            SizingMode::Design => design(&self.element, self.design_mach),
+            SizingMode::OffDesign { sizing, statics } => {
+                off_design(&self.element, at_design(&sizing.design).carried(statics))
+            }
+        }
+    }
+}
+
+impl Element<Duct> {
+    fn flow(
+        &self,
+        mode: SizingMode,
+        at_design: impl FnOnce(&CycleState) -> &SizedStation,
+        inlet: &FlowStation,
+    ) -> GasResult<SizedStation> {
+        self.run(
+            mode,
+            at_design,
+            |duct, mach| duct.design(inlet, mach),
+            |duct, area| duct.off_design(inlet, area),
+        )
+    }
+}
+
+impl<const N: usize> Element<Compressor<N>> {
+    fn compress(
+        &self,
+        mode: SizingMode,
+        at_design: impl FnOnce(&CycleState) -> &CompressorSolution<N>,
+        inlet: &FlowStation,
+        point: StagePoint,
+    ) -> GasResult<CompressorSolution<N>> {
+        let (pr, eff) = (point.pressure_ratio, point.efficiency);
+        self.run(
+            mode,
+            |design| &at_design(design).exit,
+            |compressor, mach| compressor.design(inlet, pr, eff, mach),
+            |compressor, area| compressor.off_design(inlet, pr, eff, area),
+        )
+    }
+}
+
+impl Element<()> {
+    fn expand(
+        &self,
+        mode: SizingMode,
+        at_design: impl FnOnce(&CycleState) -> &TurbineSolution,
+        model: &GasModel,
+        inlet: &FlowStation,
+        cooling: CoolingInflow,
+        point: StagePoint,
+    ) -> GasResult<TurbineSolution> {
+        let (pr, eff) = (point.pressure_ratio, point.efficiency);
+        let cooling = [cooling];
+        self.run(
+            mode,
+            |design| &at_design(design).exit,
+            |_, mach| turbine::design(model, inlet, &cooling, pr, eff, mach),
+            |_, area| turbine::off_design(model, inlet, &cooling, pr, eff, area),
+        )
+    }
+}
+
+/// The elements built from a definition, each with its design Mach number, in flow
+/// order (the chain itself is [`Elements::run`]).
 #[derive(Debug, Clone)]
 pub(crate) struct Elements {
-    exit_machs: [f64; EXITS],
-    splitter_machs: (f64, f64),
-    mixer_core_mach: f64,
-    inlet_duct: Duct,
-    core_duct: Duct,
-    lpc_duct: Duct,
-    hpt_duct: Duct,
-    lpt_duct: Duct,
-    bypass_duct: Duct,
-    mixer_duct: Duct,
-    unbled: Compressor<0>,
-    hpc: Compressor<1>,
-    bleed: BleedOut<1>,
-    burner: Combustor,
-    afterburner: Afterburner,
+    /// The inlet's recovery is an operating input: the element is built per run.
+    inlet: Element<()>,
+    inlet_duct: Element<Duct>,
+    fan: Element<Compressor<0>>,
+    splitter: Element<(), (f64, f64)>,
+    core_duct: Element<Duct>,
+    lpc: Element<Compressor<0>>,
+    lpc_duct: Element<Duct>,
+    hpc: Element<Compressor<1>>,
+    bleed: Element<BleedOut<1>>,
+    burner: Element<Combustor>,
+    hpt: Element<()>,
     hpt_cooling_entry: f64,
+    hpt_duct: Element<Duct>,
+    lpt: Element<()>,
     lpt_cooling_entry: f64,
+    lpt_duct: Element<Duct>,
+    bypass_duct: Element<Duct>,
+    mixer: Element<(), f64>,
+    mixer_duct: Element<Duct>,
+    afterburner: Element<Afterburner>,
     gross_thrust_coefficient: f64,
     shafts: SpoolPair<Shaft>,
 }
@@ -237,27 +286,12 @@ pub(crate) struct Elements {
 impl Elements {
     pub(crate) fn new(d: &EngineDefinition) -> TurbofanResult<Elements> {
         let ducts = &d.ducts;
-        let mut exit_machs = [0.0; EXITS];
-        for (exit, mach) in [
-            (Exit::Inlet, d.inlet.exit_mach),
-            (Exit::InletDuct, ducts.inlet_duct.exit_mach),
-            (Exit::Fan, d.fan.exit_mach),
-            (Exit::CoreDuct, ducts.core_duct.exit_mach),
-            (Exit::Lpc, d.lpc.exit_mach),
-            (Exit::LpcDuct, ducts.lpc_duct.exit_mach),
-            (Exit::Hpc, d.hpc.exit_mach),
-            (Exit::Bleed, d.bleeds.bleed_exit_mach),
-            (Exit::Burner, d.burner.exit_mach),
-            (Exit::Hpt, d.hpt.exit_mach),
-            (Exit::HptDuct, ducts.hpt_duct.exit_mach),
-            (Exit::Lpt, d.lpt.exit_mach),
-            (Exit::LptDuct, ducts.lpt_duct.exit_mach),
-            (Exit::BypassDuct, ducts.bypass_duct.exit_mach),
-            (Exit::MixerDuct, ducts.mixer_duct.exit_mach),
-            (Exit::Afterburner, d.afterburner.exit_mach),
-        ] {
-            exit_machs[exit as usize] = mach;
-        }
+        let duct = |definition: &DuctDefinition| -> GasResult<Element<Duct>> {
+            Ok(element(
+                Duct::new(definition.pressure_loss)?,
+                definition.exit_mach,
+            ))
+        };
         let b = &d.bleeds;
         let spools = d.spools.pair();
         let shaft = |spool: SpoolDefinition| {
@@ -269,106 +303,53 @@ impl Elements {
             Shaft::new(spool.mechanical_efficiency, offtake)
         };
         Ok(Elements {
-            exit_machs,
-            splitter_machs: (d.splitter.core_exit_mach, d.splitter.bypass_exit_mach),
-            mixer_core_mach: d.mixer_core_mach,
-            inlet_duct: Duct::new(ducts.inlet_duct.pressure_loss)?,
-            core_duct: Duct::new(ducts.core_duct.pressure_loss)?,
-            lpc_duct: Duct::new(ducts.lpc_duct.pressure_loss)?,
-            hpt_duct: Duct::new(ducts.hpt_duct.pressure_loss)?,
-            lpt_duct: Duct::new(ducts.lpt_duct.pressure_loss)?,
-            bypass_duct: Duct::new(ducts.bypass_duct.pressure_loss)?,
-            mixer_duct: Duct::new(ducts.mixer_duct.pressure_loss)?,
-            unbled: Compressor::new([])?,
-            hpc: Compressor::new([CompressorBleed::new(
-                b.lpt_cooling_flow_fraction,
-                b.lpt_cooling_pressure_fraction,
-                b.lpt_cooling_work_fraction,
-            )?])?,
-            bleed: BleedOut::new([b.hpt_cooling_flow_fraction])?,
-            burner: Combustor::new(d.burner.combustion_efficiency, d.burner.pressure_loss)?
-                .with_fuel_sensible_enthalpy(d.fuel.sensible_enthalpy_j_kg)?,
-            afterburner: Afterburner::new(
-                d.afterburner.combustion_efficiency,
-                d.afterburner.pressure_loss,
-            )?
-            .with_fuel_sensible_enthalpy(d.fuel.sensible_enthalpy_j_kg)?,
+            inlet: element((), d.inlet.exit_mach),
+            inlet_duct: duct(&ducts.inlet_duct)?,
+            fan: element(Compressor::new([])?, d.fan.exit_mach),
+            splitter: element((), (d.splitter.core_exit_mach, d.splitter.bypass_exit_mach)),
+            core_duct: duct(&ducts.core_duct)?,
+            lpc: element(Compressor::new([])?, d.lpc.exit_mach),
+            lpc_duct: duct(&ducts.lpc_duct)?,
+            hpc: element(
+                Compressor::new([CompressorBleed::new(
+                    b.lpt_cooling_flow_fraction,
+                    b.lpt_cooling_pressure_fraction,
+                    b.lpt_cooling_work_fraction,
+                )?])?,
+                d.hpc.exit_mach,
+            ),
+            bleed: element(
+                BleedOut::new([b.hpt_cooling_flow_fraction])?,
+                b.bleed_exit_mach,
+            ),
+            burner: element(
+                Combustor::new(d.burner.combustion_efficiency, d.burner.pressure_loss)?
+                    .with_fuel_sensible_enthalpy(d.fuel.sensible_enthalpy_j_kg)?,
+                d.burner.exit_mach,
+            ),
+            hpt: element((), d.hpt.exit_mach),
             hpt_cooling_entry: b.hpt_cooling_entry_pressure_fraction,
+            hpt_duct: duct(&ducts.hpt_duct)?,
+            lpt: element((), d.lpt.exit_mach),
             lpt_cooling_entry: b.lpt_cooling_entry_pressure_fraction,
+            lpt_duct: duct(&ducts.lpt_duct)?,
+            bypass_duct: duct(&ducts.bypass_duct)?,
+            mixer: element((), d.mixer_core_mach),
+            mixer_duct: duct(&ducts.mixer_duct)?,
+            afterburner: element(
+                Afterburner::new(
+                    d.afterburner.combustion_efficiency,
+                    d.afterburner.pressure_loss,
+                )?
+                .with_fuel_sensible_enthalpy(d.fuel.sensible_enthalpy_j_kg)?,
+                d.afterburner.exit_mach,
+            ),
             gross_thrust_coefficient: d.nozzle.gross_thrust_coefficient,
             shafts: SpoolPair {
                 low: shaft(spools.low)?,
                 high: shaft(spools.high)?,
             },
         })
-    }
-
-    /// Runs `design` with the exit's Mach number or `off_design` with its sized area.
-    fn sized<T>(
-        &self,
-        mode: SizingMode,
-        exit: Exit,
-        design: impl FnOnce(f64) -> GasResult<T>,
-        off_design: impl FnOnce(ExitArea) -> GasResult<T>,
-    ) -> GasResult<T> {
-        match mode {
-            SizingMode::Design => design(self.exit_machs[exit as usize]),
-            SizingMode::OffDesign { sizing, statics } => off_design(ExitArea {
-                area: sizing.exits[exit as usize],
-                statics,
-            }),
-        }
-    }
-
-    fn duct(
-        &self,
-        mode: SizingMode,
-        exit: Exit,
-        duct: &Duct,
-        inlet: &FlowStation,
-    ) -> GasResult<SizedStation> {
-        self.sized(
-            mode,
-            exit,
-            |mach| duct.design(inlet, mach),
-            |area| duct.off_design(inlet, area),
-        )
-    }
-
-    fn compress<const N: usize>(
-        &self,
-        mode: SizingMode,
-        exit: Exit,
-        compressor: &Compressor<N>,
-        inlet: &FlowStation,
-        point: StagePoint,
-    ) -> GasResult<CompressorSolution<N>> {
-        let (pr, eff) = (point.pressure_ratio, point.efficiency);
-        self.sized(
-            mode,
-            exit,
-            |mach| compressor.design(inlet, pr, eff, mach),
-            |area| compressor.off_design(inlet, pr, eff, area),
-        )
-    }
-
-    fn expand(
-        &self,
-        mode: SizingMode,
-        exit: Exit,
-        model: &GasModel,
-        inlet: &FlowStation,
-        cooling: CoolingInflow,
-        point: StagePoint,
-    ) -> GasResult<TurbineSolution> {
-        let (pr, eff) = (point.pressure_ratio, point.efficiency);
-        let cooling = [cooling];
-        self.sized(
-            mode,
-            exit,
-            |mach| turbine::design(model, inlet, &cooling, pr, eff, mach),
-            |area| turbine::off_design(model, inlet, &cooling, pr, eff, area),
-        )
     }
 
     /// Runs the whole chain.
@@ -381,110 +362,94 @@ impl Elements {
     ) -> TurbofanResult<CycleState> {
         let free_stream = input.free_stream;
         let inlet_element = RamRecoveryInlet::new(input.ram_recovery)?;
-        let inlet = self.sized(
+        let inlet = self.inlet.run(
             mode,
-            Exit::Inlet,
-            |mach| inlet_element.design(&free_stream, mach),
-            |area| inlet_element.off_design(&free_stream, area),
+            |d| &d.inlet.exit,
+            |_, mach| inlet_element.design(&free_stream, mach),
+            |_, area| inlet_element.off_design(&free_stream, area),
         )?;
-        let inlet_duct = self.duct(mode, Exit::InletDuct, &self.inlet_duct, &inlet.exit.total)?;
+        let inlet_duct = self
+            .inlet_duct
+            .flow(mode, |d| &d.inlet_duct, &inlet.exit.total)?;
         let fan_point = schedule.compressor(CompressorStage::Fan, &inlet_duct.total)?;
-        let fan = self.compress(mode, Exit::Fan, &self.unbled, &inlet_duct.total, fan_point)?;
-        let splitter = match mode {
-            SizingMode::Design => splitter::design(
-                &fan.exit.total,
-                input.bypass_ratio,
-                self.splitter_machs.0,
-                self.splitter_machs.1,
-            )?,
-            SizingMode::OffDesign { sizing, statics } => splitter::off_design(
-                &fan.exit.total,
-                input.bypass_ratio,
-                &SplitterAreas {
-                    core: ExitArea {
-                        area: sizing.splitter.0,
-                        statics,
-                    },
-                    bypass: ExitArea {
-                        area: sizing.splitter.1,
-                        statics,
-                    },
-                },
-            )?,
-        };
-        let core_duct = self.duct(mode, Exit::CoreDuct, &self.core_duct, &splitter.core.total)?;
-        let lpc_point = schedule.compressor(CompressorStage::Lpc, &core_duct.total)?;
-        let lpc = self.compress(mode, Exit::Lpc, &self.unbled, &core_duct.total, lpc_point)?;
-        let lpc_duct = self.duct(mode, Exit::LpcDuct, &self.lpc_duct, &lpc.exit.total)?;
-        let hpc_point = schedule.compressor(CompressorStage::Hpc, &lpc_duct.total)?;
-        let hpc = self.compress(mode, Exit::Hpc, &self.hpc, &lpc_duct.total, hpc_point)?;
-        let hpc_exit = hpc.exit.total;
-        let bleed = self.sized(
+        let fan = self
+            .fan
+            .compress(mode, |d| &d.fan, &inlet_duct.total, fan_point)?;
+        let bypass_ratio = input.bypass_ratio;
+        let splitter = self.splitter.run(
             mode,
-            Exit::Bleed,
-            |mach| self.bleed.design(&hpc_exit, mach),
-            |area| self.bleed.off_design(&hpc_exit, area),
+            |d| &d.splitter,
+            |_, (core, bypass)| splitter::design(&fan.exit.total, bypass_ratio, core, bypass),
+            |_, areas| splitter::off_design(&fan.exit.total, bypass_ratio, &areas),
+        )?;
+        let core_duct = self
+            .core_duct
+            .flow(mode, |d| &d.core_duct, &splitter.core.total)?;
+        let lpc_point = schedule.compressor(CompressorStage::Lpc, &core_duct.total)?;
+        let lpc = self
+            .lpc
+            .compress(mode, |d| &d.lpc, &core_duct.total, lpc_point)?;
+        let lpc_duct = self.lpc_duct.flow(mode, |d| &d.lpc_duct, &lpc.exit.total)?;
+        let hpc_point = schedule.compressor(CompressorStage::Hpc, &lpc_duct.total)?;
+        let hpc = self
+            .hpc
+            .compress(mode, |d| &d.hpc, &lpc_duct.total, hpc_point)?;
+        let hpc_exit = hpc.exit.total;
+        let bleed = self.bleed.run(
+            mode,
+            |d| &d.bleed.exit,
+            |bleed, mach| bleed.design(&hpc_exit, mach),
+            |bleed, area| bleed.off_design(&hpc_exit, area),
         )?;
         let fuel = FuelSchedule::ExitTemperature(input.tt4);
         let burner_inlet = bleed.exit.total;
-        let burner = self.sized(
+        let burner = self.burner.run(
             mode,
-            Exit::Burner,
-            |mach| self.burner.design(model, &burner_inlet, fuel, mach),
-            |area| self.burner.off_design(model, &burner_inlet, fuel, area),
+            |d| &d.burner.exit,
+            |burner, mach| burner.design(model, &burner_inlet, fuel, mach),
+            |burner, area| burner.off_design(model, &burner_inlet, fuel, area),
         )?;
         let hpt_point = schedule.turbine(TurbineStage::Hpt, &burner.exit.total)?;
         let hpt_cooling = CoolingInflow::new(bleed.bleeds[0], self.hpt_cooling_entry)?;
-        let hpt = self.expand(
+        let hpt = self.hpt.expand(
             mode,
-            Exit::Hpt,
+            |d| &d.hpt,
             model,
             &burner.exit.total,
             hpt_cooling,
             hpt_point,
         )?;
-        let hpt_duct = self.duct(mode, Exit::HptDuct, &self.hpt_duct, &hpt.exit.total)?;
+        let hpt_duct = self.hpt_duct.flow(mode, |d| &d.hpt_duct, &hpt.exit.total)?;
         let lpt_point = schedule.turbine(TurbineStage::Lpt, &hpt_duct.total)?;
         let lpt_cooling = CoolingInflow::new(hpc.bleeds[0], self.lpt_cooling_entry)?;
-        let lpt = self.expand(
+        let lpt = self.lpt.expand(
             mode,
-            Exit::Lpt,
+            |d| &d.lpt,
             model,
             &hpt_duct.total,
             lpt_cooling,
             lpt_point,
         )?;
-        let lpt_duct = self.duct(mode, Exit::LptDuct, &self.lpt_duct, &lpt.exit.total)?;
-        let bypass_duct = self.duct(
+        let lpt_duct = self.lpt_duct.flow(mode, |d| &d.lpt_duct, &lpt.exit.total)?;
+        let bypass_duct =
+            self.bypass_duct
+                .flow(mode, |d| &d.bypass_duct, &splitter.bypass.total)?;
+        let (core, bypass) = (&lpt_duct.total, &bypass_duct.total);
+        let mixer = self.mixer.run(
             mode,
-            Exit::BypassDuct,
-            &self.bypass_duct,
-            &splitter.bypass.total,
+            |d| &d.mixer,
+            |_, mach| mixer::design(model, core, bypass, mach),
+            |_, areas| mixer::off_design(model, core, bypass, &areas),
         )?;
-        let mixer = match mode {
-            SizingMode::Design => mixer::design(
-                model,
-                &lpt_duct.total,
-                &bypass_duct.total,
-                self.mixer_core_mach,
-            )?,
-            SizingMode::OffDesign { sizing, .. } => {
-                mixer::off_design(model, &lpt_duct.total, &bypass_duct.total, &sizing.mixer)?
-            }
-        };
-        let mixer_duct = self.duct(mode, Exit::MixerDuct, &self.mixer_duct, &mixer.exit.total)?;
+        let mixer_duct = self
+            .mixer_duct
+            .flow(mode, |d| &d.mixer_duct, &mixer.exit.total)?;
         let reheat = input.reheat;
-        let afterburner = self.sized(
+        let afterburner = self.afterburner.run(
             mode,
-            Exit::Afterburner,
-            |mach| {
-                self.afterburner
-                    .design(model, &mixer_duct.total, reheat, mach)
-            },
-            |area| {
-                self.afterburner
-                    .off_design(model, &mixer_duct.total, reheat, area)
-            },
+            |d| &d.afterburner.exit,
+            |afterburner, mach| afterburner.design(model, &mixer_duct.total, reheat, mach),
+            |afterburner, area| afterburner.off_design(model, &mixer_duct.total, reheat, area),
         )?;
         let (nozzle, exhaust) = nozzle::design(
             &afterburner.exit.total,

@@ -225,6 +225,8 @@ pub struct OffDesignSolution {
     pub limits_exceeded: LimitsExceeded,
     pub iterations: usize,
     pub residual_evaluations: usize,
+    /// Finite-difference Jacobians taken (0 when a warm start reuses the last one).
+    pub jacobian_evaluations: usize,
 }
 
 /// A Newton solver for the off-design balance with the last converged unknowns, for
@@ -726,10 +728,10 @@ impl Turbofan {
     /// Residuals of the off-design balance at `state`, except the spool balances (the
     /// transient integrates those): nozzle throat, mixer, map flows.
     pub(crate) fn flow_residuals(&self, state: &CycleState) -> FlowResiduals<f64> {
-        let scheduled_throat = self.sizing.nozzle_throat_area
+        let scheduled_throat = self.sizing.nozzle_throat_area()
             * (state.afterburner.exit.total.total_temperature()
-                / self.sizing.nozzle_design_temperature)
-                .sqrt();
+                / self.sizing.nozzle_design_temperature())
+            .sqrt();
         let map_residual = |actual: f64, stage: usize| {
             let map = state.stages[stage].map_flow.unwrap_or(actual);
             (actual - map) / map
@@ -747,6 +749,33 @@ impl Turbofan {
                 lpt: map_residual(state.lpt.flow_parameter, 4),
             },
         }
+    }
+
+    /// Residuals of the off-design balance at `state`.
+    fn off_design_residuals_of(
+        &self,
+        state: &CycleState,
+    ) -> TurbofanResult<OffDesignResiduals<f64>> {
+        let spools = self.elements.spool_balances(state)?;
+        Ok(OffDesignResiduals {
+            flow: self.flow_residuals(state),
+            high_spool_power: spools.high.residual,
+            low_spool_power: spools.low.residual,
+        })
+    }
+
+    /// Residuals of the off-design balance at `point` and `unknowns`, with static states
+    /// at every element exit (`statics`) or only at the mixer and nozzle, as the solve
+    /// has them (the residuals are the same; the statics check every area for choking).
+    pub fn off_design_residuals(
+        &self,
+        point: &OperatingPoint,
+        unknowns: &OffDesignUnknowns<f64>,
+        statics: bool,
+    ) -> TurbofanResult<OffDesignResiduals<f64>> {
+        let (free_stream, ram_recovery) = self.flight_state(point)?;
+        let state = self.evaluate(&free_stream, ram_recovery, point, unknowns, statics)?;
+        self.off_design_residuals_of(&state)
     }
 
     /// Net power of each spool (W; positive accelerates).
@@ -782,13 +811,8 @@ impl Turbofan {
         let residuals = |x: &DVector<f64>, f: &mut DVector<f64>| -> TurbofanResult<()> {
             let x = OffDesignUnknowns::from_vector(x);
             let state = self.evaluate(&free_stream, ram_recovery, point, &x, false)?;
-            let spools = self.elements.spool_balances(&state)?;
-            OffDesignResiduals {
-                flow: self.flow_residuals(&state),
-                high_spool_power: spools.high.residual,
-                low_spool_power: spools.low.residual,
-            }
-            .write(f.as_mut_slice());
+            self.off_design_residuals_of(&state)?
+                .write(f.as_mut_slice());
             Ok(())
         };
         let report = solver.newton.solve(residuals, &mut solver.unknowns);
@@ -862,6 +886,7 @@ impl Turbofan {
             performance,
             iterations: report.iterations,
             residual_evaluations: report.residual_evaluations,
+            jacobian_evaluations: report.jacobian_evaluations,
         })
     }
 
