@@ -1,15 +1,15 @@
-//! Speed of the cycle elements and the Newton solver on the fixed-pressure-ratio
-//! mixed-flow turbofan of benches/support/fixed_pr_turbofan.rs: one residual
-//! evaluation (the whole element chain), a warm-started solve after a 1 K step in T4,
-//! and a cold solve from a perturbed start. Prints the median over repeats.
+//! Speed of the cycle elements and the Newton solver on the turbofan of
+//! `resources/engines/pycycle_mixedflow.json` at its design flight condition: one
+//! evaluation of the off-design residuals (the whole element chain on the scaled maps,
+//! with the flight state), a warm-started solve after a 1 K step in Tt4, and a cold solve
+//! from a start 5 % off the design unknowns (fresh Jacobian). Prints the median over
+//! repeats. Run: `cargo bench --bench cycle_solver`.
 
-#[path = "support/fixed_pr_turbofan.rs"]
-mod fixed_pr_turbofan;
-
-use fixed_pr_turbofan::{off_design_solver, Turbofan, DESIGN_T4, UNKNOWNS};
-use nalgebra::DVector;
 use std::hint::black_box;
 use std::time::Instant;
+
+use tbcc::turbofan::definition::resources_dir;
+use tbcc::turbofan::{EngineDefinition, OperatingPoint, Turbofan};
 
 const REPEATS: usize = 31;
 
@@ -29,65 +29,63 @@ fn median_us(calls: usize, mut work: impl FnMut()) -> f64 {
 }
 
 fn main() {
-    let (engine, design) = Turbofan::design().expect("design converges");
-    println!("-- static states solved at every element exit");
-    measure(&engine, &design);
-    println!("-- static states only at the mixer and nozzle (pyCycle statics=False elsewhere)");
-    measure(&engine.with_statics(false), &design);
-}
-
-fn measure(engine: &Turbofan, design: &DVector<f64>) {
-    let mut f = DVector::zeros(UNKNOWNS);
-    let performance = engine
-        .evaluate(DESIGN_T4, design, &mut f)
-        .expect("design point evaluates");
+    let definition =
+        EngineDefinition::from_json_path(resources_dir().join("engines/pycycle_mixedflow.json"))
+            .expect("definition");
+    let engine = Turbofan::design(definition).expect("design converges");
+    let design_point = engine.design_point();
+    let design = *engine.design_unknowns();
+    let performance = engine.design_performance();
     println!(
         "design point: Fn {:.1} N, fuel {:.4} kg/s",
-        performance.net_thrust, performance.fuel_flow
+        performance.net_thrust_n, performance.fuel_flow_kg_s
     );
-    let evaluation = median_us(200, || {
-        engine
-            .residuals(DESIGN_T4, black_box(design), &mut f)
-            .expect("design point evaluates");
-    });
-    println!("residual evaluation (full element chain): {evaluation:.2} us median");
+    for (statics, label) in [
+        (true, "static states solved at every element exit"),
+        (
+            false,
+            "static states only at the mixer and nozzle (as the solve runs)",
+        ),
+    ] {
+        let evaluation = median_us(200, || {
+            engine
+                .off_design_residuals(&design_point, black_box(&design), statics)
+                .expect("design point evaluates");
+        });
+        println!("residual evaluation, {label}: {evaluation:.2} us median");
+    }
 
-    // Warm start: alternate T4 by 1 K around design, each solve from the last solution.
-    let mut warm = off_design_solver();
-    let mut x = design.clone();
-    let mut evaluations = 0;
-    let mut solves = 0;
-    let mut high = false;
+    // Warm start: alternate Tt4 by 1 K around design, each solve from the last solution.
+    let cooler = OperatingPoint {
+        tt4_k: design_point.tt4_k - 1.0,
+        ..design_point
+    };
+    let mut warm = engine.off_design_solver();
+    let (mut evaluations, mut solves, mut high) = (0, 0, false);
     let warm_time = median_us(50, || {
         high = !high;
-        let t4 = if high { DESIGN_T4 - 1.0 } else { DESIGN_T4 };
-        let report = warm
-            .solve(
-                |x: &DVector<f64>, f: &mut DVector<f64>| engine.residuals(t4, x, f),
-                &mut x,
-            )
+        let point = if high { &cooler } else { &design_point };
+        let solution = engine
+            .solve(&mut warm, point)
             .expect("warm solve converges");
-        evaluations += report.residual_evaluations;
+        evaluations += solution.residual_evaluations;
         solves += 1;
     });
     println!(
-        "warm-started solve, 1 K step in T4: {warm_time:.2} us median, {:.1} residual evaluations on average",
+        "warm-started solve, 1 K step in Tt4: {warm_time:.2} us median, {:.1} residual evaluations on average",
         evaluations as f64 / solves as f64
     );
 
-    // Cold: fresh Jacobian, start 5 % off the design unknowns.
-    let mut start = design.clone();
-    start[0] *= 0.95;
-    start[1] *= 1.05;
-    let mut cold = off_design_solver();
+    // Cold: fresh Jacobian, start 5 % off the design airflow and bypass ratio.
+    let mut start = design;
+    start.airflow *= 0.95;
+    start.bypass_ratio *= 1.05;
+    let mut cold = engine.off_design_solver();
     let cold_time = median_us(10, || {
-        cold.reset_jacobian();
-        let mut x = start.clone();
-        cold.solve(
-            |x: &DVector<f64>, f: &mut DVector<f64>| engine.residuals(DESIGN_T4, x, f),
-            &mut x,
-        )
-        .expect("cold solve converges");
+        cold.set_start(&design_point, &start);
+        engine
+            .solve(&mut cold, &design_point)
+            .expect("cold solve converges");
     });
     println!("cold solve from 5 % off design: {cold_time:.2} us median");
 }

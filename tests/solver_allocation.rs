@@ -2,19 +2,15 @@
 //! (counting on the calling thread only) watches a warm-started solve, which must not
 //! allocate at all, and a cold solve, which may allocate only for the LU factor of
 //! each finite-difference Jacobian (nalgebra's factor matrix and pivot sequence). The
-//! cycle elements allocate nothing either: one evaluation of the whole turbofan chain
-//! is watched too.
+//! cycle elements allocate nothing either: one evaluation of the turbofan's off-design
+//! residuals (flight state, the whole element chain on the scaled maps) is watched too.
 
-// Shared with the benchmark; this test uses only part of it.
-#[allow(dead_code)]
-#[path = "../benches/support/fixed_pr_turbofan.rs"]
-mod fixed_pr_turbofan;
-
-use fixed_pr_turbofan::{Turbofan, DESIGN_T4, UNKNOWNS};
 use nalgebra::DVector;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use tbcc::solver::{NewtonOptions, NewtonSolver};
+use tbcc::turbofan::definition::resources_dir;
+use tbcc::turbofan::{EngineDefinition, Turbofan};
 
 struct CountingAllocator;
 
@@ -73,9 +69,14 @@ fn iterations_do_not_allocate() {
 
 #[test]
 fn cycle_element_chain_does_not_allocate() {
-    let (engine, design) = Turbofan::design().unwrap();
-    let mut f = DVector::zeros(UNKNOWNS);
-    let before = allocations();
-    engine.residuals(DESIGN_T4, &design, &mut f).unwrap();
-    assert_eq!(allocations() - before, 0);
+    let path = resources_dir().join("engines/pycycle_mixedflow.json");
+    let engine = Turbofan::design(EngineDefinition::from_json_path(path).unwrap()).unwrap();
+    let (point, design) = (engine.design_point(), *engine.design_unknowns());
+    for statics in [true, false] {
+        let before = allocations();
+        engine
+            .off_design_residuals(&point, &design, statics)
+            .unwrap();
+        assert_eq!(allocations() - before, 0, "statics {statics}");
+    }
 }
