@@ -11,8 +11,8 @@
 //! Wc = W sqrt(Tt/288.15 K)/(Pt/101325 Pa); turbines at Np = N/sqrt(Tt) (rpm/sqrt(K)),
 //! Wp = W sqrt(Tt)/Pt (SI).
 //!
-//! **Off-design** (9 unknowns): W, BPR, N1, N2, the R-lines of fan, LPC and HPC, the
-//! HPT and LPT pressure ratios; residuals: nozzle throat area required for the flow
+//! **Off-design** (9 unknowns, [`OffDesignUnknowns`]): W, BPR, N1, N2, the R-lines of fan,
+//! LPC and HPC, the HPT and LPT pressure ratios; residuals: nozzle throat area required for the flow
 //! against the scheduled throat, mixer static-pressure match, both spool power
 //! balances, each compressor's map corrected flow against the actual one and each
 //! turbine's map flow parameter against the actual one. Fuel by Tt4 and T_ab.
