@@ -10,7 +10,12 @@
 //!
 //! The vector orders are those of pyCycle's `mixedflow_turbofan` balances as this model
 //! has always solved them (off-design: W, BPR, N1, N2, the fan, LPC and HPC R-lines, the
-//! HPT and LPT pressure ratios), so the solver's iterates are unchanged.
+//! HPT and LPT pressure ratios), so the solver's iterates are unchanged: nesting the flow
+//! unknowns inside the off-design ones would move N1 and N2 to the end of the vector, and
+//! that permutation alone shifts the fixed climb of `tests/tbcc_regression.rs` by 2e-9
+//! (round-off through the LU pivots and Broyden updates), beyond its 1e-9 record.
+//! [`OffDesignUnknowns::flow`] and [`OffDesignUnknowns::from_flow`] convert between the two;
+//! a field missing from either is a compile error.
 
 use nalgebra::DVector;
 
