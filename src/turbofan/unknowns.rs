@@ -3,7 +3,7 @@
 //!
 //! The Newton solver ([`crate::solver`]) sees a plain vector; each balance's values are a
 //! struct with named fields, laid out into that vector and read back by [`Layout`], which
-//! [`balance_values!`] derives from the field list: the field order is the vector order,
+//! `balance_values!` derives from the field list: the field order is the vector order,
 //! stated once. The structs are generic over the leaf so that one definition serves the
 //! values (`f64`) and their names (`&'static str`), and a struct literal of the bounds or
 //! the names must list every field, so a new unknown cannot be left without them.
