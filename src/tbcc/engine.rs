@@ -44,6 +44,7 @@ use super::controller::FuelController;
 use super::mode::{Mode, ModeCommand, ModeEvent, ModeEvents, ModeInputs, ModeLogic, ModeSchedule};
 use super::plant::Plant;
 use super::TbccError;
+use crate::error::RangeError;
 use crate::flight::FlightState;
 use crate::gas::FlowStation;
 use crate::inlet::drag::{
@@ -58,7 +59,9 @@ use crate::ramjet::{RamjetError, RamjetSolution};
 use crate::turbofan::cycle::CycleState;
 use crate::turbofan::definition::{AltitudeKind, FlightCondition};
 use crate::turbofan::transient::Transient;
-use crate::turbofan::{OffDesignSolver, OperatingPoint, PowerSetting, Turbofan, TurbofanError};
+use crate::turbofan::{
+    OffDesignSolver, OperatingPoint, PowerSetting, SpoolPair, Turbofan, TurbofanError,
+};
 
 /// Time constant of the spool run-down after shutdown, s (assumed).
 pub const SPOOL_RUNDOWN_TIME: f64 = 3.0;
@@ -200,7 +203,7 @@ struct TurbofanState {
     /// Steady solver for trims (its last converged point is the warm start).
     steady: OffDesignSolver,
     /// Spool speeds, rpm (run down while shut down).
-    speeds: [f64; 2],
+    speeds: SpoolPair<f64>,
     /// Reheat manifold fill, 0 empty to 1 full (lit).
     afterburner_fill: f64,
     lever: LeverLimit,
@@ -263,19 +266,19 @@ pub(super) fn turbofan_flight(flight: &FlightState) -> FlightCondition {
 
 /// Everything the combined engine reads of a solved turbofan (its balance unknowns, spool
 /// speeds and cycle stations), in one place: the flow it gives the sub-step and the spool
-/// speeds (rpm, in the order of [`TurbofanState::speeds`]) the flow was balanced at.
+/// speeds (rpm) the flow was balanced at.
 fn turbofan_flow(
     engine: &Turbofan,
     steady: &mut OffDesignSolver,
     cycle: &CycleState,
     point: &OperatingPoint,
     transient: &Transient,
-) -> Result<(TurbofanFlow, [f64; 2]), TurbofanError> {
+) -> Result<(TurbofanFlow, SpoolPair<f64>), TurbofanError> {
     let unknowns = transient.unknowns();
     // The steady solver's warm start follows the transient, for the next trim.
     steady.set_start(point, unknowns);
     // The speeds the flow was balanced at (the transient has moved on by dt).
-    let speeds = [unknowns[2], unknowns[3]];
+    let speeds = unknowns.speeds;
     let surge_margin = engine
         .compressor_operations(cycle, unknowns)?
         .iter()
@@ -335,12 +338,12 @@ impl TurbofanState {
     ) -> Result<TurbofanFlow, TurbofanError> {
         let engine = &plant.turbofan;
         if flight.mach > TURBOFAN_MAX_MACH {
-            return Err(TurbofanError::OutOfRange {
+            return Err(TurbofanError::OutOfRange(RangeError {
                 quantity: "flight Mach number of the turbofan",
                 value: flight.mach,
                 min: 0.0,
                 max: TURBOFAN_MAX_MACH,
-            });
+            }));
         }
         let lit = self.afterburner_fill >= 1.0;
         let mut point = engine.operating_point(
@@ -784,8 +787,8 @@ impl EngineState {
             pt2: inlet.engine_face.total_pressure(),
             mass_flow_ratio: inlet.mass_flow_ratio.unwrap_or(0.0),
             inlet_unstarted: inlet.unstart,
-            n1: 100.0 * self.turbofan.speeds[0] / plant.design_speeds[0],
-            n2: 100.0 * self.turbofan.speeds[1] / plant.design_speeds[1],
+            n1: 100.0 * self.turbofan.speeds.low / plant.design_speeds.low,
+            n2: 100.0 * self.turbofan.speeds.high / plant.design_speeds.high,
             turbofan_tt4,
             surge_margin: turbofan.map_or(0.0, |t| t.surge_margin),
             ramjet_tt4: ramjet.map_or(stagnation, |r| r.combustor_exit.total_temperature()),
