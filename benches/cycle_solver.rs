@@ -29,9 +29,10 @@ fn median_us(calls: usize, mut work: impl FnMut()) -> f64 {
 }
 
 fn main() {
-    let definition =
-        EngineDefinition::from_json_path(resources::repository().join("engines/pycycle_mixedflow.json"))
-            .expect("definition");
+    let definition = EngineDefinition::from_json_path(
+        resources::repository().join("engines/pycycle_mixedflow.json"),
+    )
+    .expect("definition");
     let engine = Turbofan::design(definition).expect("design converges");
     let design_point = engine.design_point();
     let design = *engine.design_unknowns();

@@ -8,8 +8,8 @@
 use nalgebra::DVector;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
-use tbcc::solver::{NewtonOptions, NewtonSolver};
 use tbcc::resources;
+use tbcc::solver::{NewtonOptions, NewtonSolver};
 use tbcc::turbofan::{EngineDefinition, Turbofan};
 
 struct CountingAllocator;

@@ -17,11 +17,8 @@
 //! target Mach number, then speed hold.
 
 use super::aerodynamics::angle_of_attack_for_lift;
-use super::motion::gravity;
 use super::VehicleError;
-use crate::atmosphere::{
-    self, AIR_GAS_CONSTANT, GEOMETRIC_ALTITUDE_MAX, GEOMETRIC_ALTITUDE_MIN, HEAT_CAPACITY_RATIO,
-};
+use crate::atmosphere::{self, ConstantQPoint};
 
 /// Time constant of the altitude loop [s]: how fast an altitude error becomes a climb rate.
 const ALTITUDE_TIME_CONSTANT: f64 = 5.0;
@@ -174,79 +171,14 @@ pub fn angle_of_attack_rate(g: &Guidance, command: f64, alpha: f64) -> f64 {
     ((command - alpha) / ANGLE_OF_ATTACK_TIME_CONSTANT).clamp(-g.alpha_rate_max, g.alpha_rate_max)
 }
 
-/// The standard day's pressure [Pa] and temperature [K] at `altitude` (a temperature
-/// offset leaves the pressure unchanged).
-fn standard_day(altitude: f64) -> Result<(f64, f64), VehicleError> {
-    atmosphere::at_geometric_altitude(altitude, 0.0)
-        .map(|s| (s.pressure, s.temperature))
-        .map_err(VehicleError::ConstantQAltitude)
-}
-
-/// A point of the constant-dynamic-pressure path.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ConstantQPoint {
-    /// Geometric altitude where q has the wanted value at the Mach number [m].
-    pub altitude: f64,
-    /// Density scale height there, −ρ/(dρ/dh) [m]: moving along the path at speed V,
-    /// dh/dt = 2 H_ρ (dV/dt)/V keeps ρ V²/2 constant.
-    pub density_scale_height: f64,
-}
-
-/// The altitude where the dynamic pressure at `mach` is `dynamic_pressure` [Pa] on a day
-/// `delta_isa` [K] off standard, clamped to the atmosphere's range (with a zero scale height
-/// at the clamps): p(h) = 2 q / (1.4 M²), solved by Newton steps on ln p from `guess` with
-/// the hydrostatic dp/dh = −p/H_p, H_p = R T_std / g. The density scale height follows from
-/// ρ = p/(R T): 1/H_ρ = 1/H_p + (dT/dh)/T, with dT/dh over the next 10 m.
+/// The point of the guidance's constant-dynamic-pressure path at `mach`
+/// ([`atmosphere::constant_q_point`]).
 pub fn constant_q_altitude(
     dynamic_pressure: f64,
     mach: f64,
     delta_isa: f64,
     guess: f64,
 ) -> Result<ConstantQPoint, VehicleError> {
-    let mach = mach.max(1e-3);
-    let target = 2.0 * dynamic_pressure / (HEAT_CAPACITY_RATIO * mach * mach);
-    for (bound, beyond) in [
-        (
-            GEOMETRIC_ALTITUDE_MIN,
-            target >= standard_day(GEOMETRIC_ALTITUDE_MIN)?.0,
-        ),
-        (
-            GEOMETRIC_ALTITUDE_MAX,
-            target <= standard_day(GEOMETRIC_ALTITUDE_MAX)?.0,
-        ),
-    ] {
-        if beyond {
-            return Ok(ConstantQPoint {
-                altitude: bound,
-                density_scale_height: 0.0,
-            });
-        }
-    }
-    let mut altitude = guess.clamp(GEOMETRIC_ALTITUDE_MIN, GEOMETRIC_ALTITUDE_MAX);
-    // Exact in one step in the isothermal layers; a few steps in the others.
-    for _ in 0..30 {
-        let (pressure, temperature) = standard_day(altitude)?;
-        let step = pressure_scale_height(altitude, temperature) * (pressure / target).ln();
-        altitude = (altitude + step).clamp(GEOMETRIC_ALTITUDE_MIN, GEOMETRIC_ALTITUDE_MAX);
-        if step.abs() < 1e-4 {
-            break;
-        }
-    }
-    let (_, temperature) = standard_day(altitude)?;
-    let delta = if altitude + 10.0 <= GEOMETRIC_ALTITUDE_MAX {
-        10.0
-    } else {
-        -10.0
-    };
-    let lapse = (standard_day(altitude + delta)?.1 - temperature) / delta;
-    let inverse =
-        1.0 / pressure_scale_height(altitude, temperature) + lapse / (temperature + delta_isa);
-    Ok(ConstantQPoint {
-        altitude,
-        density_scale_height: 1.0 / inverse,
-    })
-}
-
-fn pressure_scale_height(altitude: f64, standard_temperature: f64) -> f64 {
-    AIR_GAS_CONSTANT * standard_temperature / gravity(altitude)
+    atmosphere::constant_q_point(dynamic_pressure, mach, delta_isa, guess)
+        .map_err(VehicleError::ConstantQAltitude)
 }

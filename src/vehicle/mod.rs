@@ -21,9 +21,10 @@ pub mod guidance;
 pub mod integration;
 pub mod motion;
 
+pub use crate::atmosphere::ConstantQPoint;
 pub use aerodynamics::{aero_coefficients, angle_of_attack_for_lift, AeroCoefficients};
 pub use flight::{Event, InitialConditions, Vehicle};
-pub use guidance::{constant_q_altitude, ConstantQPoint, Guidance, Phase};
+pub use guidance::{constant_q_altitude, Guidance, Phase};
 pub use motion::{gravity, Evaluation, FlightState, Propulsion, VehicleParameters};
 
 use crate::atmosphere::AtmosphereError;
