@@ -1,6 +1,9 @@
-//! The command-line tool `tbcc-turbofan`: a point as JSON (performance and 22
-//! stations, the OD point of pyCycle's case matching the library's solution) and a
-//! deck as CSV; bad input is an error message and a failure exit code, not a panic.
+//! The command-line tools `tbcc-turbofan` and `tbcc-installed-table`: a point as JSON
+//! (performance and 22 stations, the OD point of pyCycle's case matching the library's
+//! solution) and a deck as CSV; bad input is an error message and a failure exit code, not
+//! a panic: an unknown or misspelled option and a value outside its range are refused
+//! naming the option, `--help` is generated, and `--engine` means the same in every
+//! subcommand.
 
 use std::process::Command;
 
@@ -81,23 +84,232 @@ fn deck_writes_one_csv_row_per_grid_point() {
 
 #[test]
 fn bad_input_fails_with_a_message() {
-    for args in [
-        &["point", "--mach", "nan", "--altitude-m", "0"][..],
-        &["point", "--mach", "0.5", "--altitude-m", "99000"],
-        &[
-            "point",
+    // Refused by the model: the tool's own message.
+    let out = tool(&[
+        "point",
+        "--mach",
+        "0.5",
+        "--altitude-m",
+        "0",
+        "--tt4",
+        "2900",
+    ]);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).starts_with("tbcc-turbofan: "));
+    // Refused by the parser: each message names the option.
+    for (args, option) in [
+        (
+            &["point", "--mach", "nan", "--altitude-m", "0"][..],
             "--mach",
-            "0.5",
+        ),
+        (
+            &["point", "--mach", "0.5", "--altitude-m", "99000"],
             "--altitude-m",
-            "0",
+        ),
+        (
+            &[
+                "point",
+                "--mach",
+                "0.5",
+                "--altitude-m",
+                "0",
+                "--throttle",
+                "2",
+            ],
             "--throttle",
-            "2",
-        ],
-        &["point", "--mach"],
+        ),
+        (&["point", "--mach"], "--mach"),
+        (&["point", "--altitude-m", "0"], "--mach"),
+        // Misspelled: was silently ignored (and the default used) before clap.
+        (
+            &[
+                "point",
+                "--mach",
+                "0.5",
+                "--altitude-m",
+                "0",
+                "--throtle",
+                "0.5",
+            ],
+            "--throtle",
+        ),
+        (
+            &[
+                "point",
+                "--mach",
+                "0.5",
+                "--altitude-m",
+                "0",
+                "--throttle",
+                "0.5",
+                "--tt4",
+                "1500",
+            ],
+            "--tt4",
+        ),
+        (
+            &[
+                "deck",
+                "--mach",
+                "0,9",
+                "--altitude-m",
+                "0",
+                "--throttle",
+                "1",
+            ],
+            "--mach",
+        ),
+        (
+            &[
+                "combined",
+                "--mach",
+                "2",
+                "--altitude-m",
+                "1000",
+                "--mode",
+                "7",
+            ],
+            "--mode",
+        ),
+        (
+            &[
+                "combined",
+                "--mach",
+                "2",
+                "--altitude-m",
+                "1000",
+                "--transition-mach",
+                "4",
+            ],
+            "--transition-mach",
+        ),
+        (
+            &[
+                "combined",
+                "--mach",
+                "2",
+                "--altitude-m",
+                "1000",
+                "--scale",
+                "0",
+            ],
+            "--scale",
+        ),
+        (&["pointt", "--mach", "2"], "pointt"),
     ] {
         let out = tool(args);
-        assert!(!out.status.success(), "{args:?}");
-        assert!(String::from_utf8_lossy(&out.stderr).starts_with("tbcc-turbofan: "));
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
+        assert!(stderr.contains(option), "{args:?}: {stderr}");
+    }
+}
+
+#[test]
+fn help_is_generated_for_every_subcommand() {
+    let out = tool(&["--help"]);
+    assert!(out.status.success());
+    let text = String::from_utf8_lossy(&out.stdout);
+    for subcommand in ["point", "deck", "combined"] {
+        assert!(text.contains(subcommand), "{text}");
+        let out = tool(&[subcommand, "--help"]);
+        assert!(out.status.success(), "{subcommand}");
+        let text = String::from_utf8_lossy(&out.stdout);
+        for option in ["--engine <FILE>", "--geometric", "--delta-isa <K>"] {
+            assert!(text.contains(option), "{subcommand} --help: {text}");
+        }
+    }
+    // No subcommand: the usage and a failure.
+    let out = tool(&[]);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("Usage"));
+}
+
+#[test]
+fn engine_is_a_path_or_a_resource_name_in_every_subcommand() {
+    let name = "pycycle_mixedflow.json";
+    let path = format!(
+        "{}/fmu/tbcc_engine/resources/engines/{name}",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let point = |engine: &str| {
+        let out = tool(&[
+            "point",
+            "--mach",
+            "0.8",
+            "--altitude-m",
+            "10000",
+            "--engine",
+            engine,
+        ]);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        json["solution"]["performance"]["net_thrust_n"]
+            .as_f64()
+            .unwrap()
+    };
+    assert_eq!(point(name), point(&path));
+    let installed = |engine: &str| {
+        combined(&[
+            "--mach",
+            "0.3",
+            "--altitude-m",
+            "0",
+            "--seconds",
+            "0",
+            "--engine",
+            engine,
+        ])["outputs"]["installed_thrust"]
+            .as_f64()
+            .unwrap()
+    };
+    assert_eq!(installed(name), installed(&path));
+    for subcommand in ["point", "combined"] {
+        let out = tool(&[
+            subcommand,
+            "--mach",
+            "0.8",
+            "--altitude-m",
+            "0",
+            "--engine",
+            "nonesuch.json",
+        ]);
+        assert!(!out.status.success());
+        assert!(
+            String::from_utf8_lossy(&out.stderr).contains("nonesuch.json"),
+            "{subcommand}"
+        );
+    }
+}
+
+#[test]
+fn installed_table_refuses_unknown_options_and_values_out_of_range() {
+    let table = |args: &[&str]| {
+        Command::new(env!("CARGO_BIN_EXE_tbcc-installed-table"))
+            .args(args)
+            .output()
+            .unwrap()
+    };
+    let out = table(&["--mach", "3,4"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert_eq!(String::from_utf8_lossy(&out.stdout).lines().count(), 2 + 2);
+    for (args, option) in [
+        (&["--mach", "3", "--ph", "0.5"][..], "--ph"),
+        (&["--phi", "1.5"], "--phi"),
+        (&["--q0", "50000", "--altitude", "20000"], "--altitude"),
+        (&["--q0", "1e9"], "--q0"),
+    ] {
+        let out = table(args);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
+        assert!(stderr.contains(option), "{args:?}: {stderr}");
     }
 }
 
@@ -152,19 +364,4 @@ fn combined_solves_ramjet_turbofan_and_transition_points() {
     assert_eq!(o["mode"], 1);
     assert!(o["turbofan_flow"].as_f64().unwrap() > 0.0);
     assert!(o["ramjet_flow"].as_f64().unwrap() > 0.0);
-}
-
-#[test]
-fn combined_refuses_a_bad_mode() {
-    let out = tool(&[
-        "combined",
-        "--mach",
-        "2",
-        "--altitude-m",
-        "1000",
-        "--mode",
-        "7",
-    ]);
-    assert!(!out.status.success());
-    assert!(String::from_utf8_lossy(&out.stderr).contains("--mode 7"));
 }

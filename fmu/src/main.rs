@@ -8,7 +8,9 @@
 //! system `ssp/TbccMission` with both FMUs into `target/fmu/TbccMission.ssp` and runs the
 //! default mission from it ([`fmu::mission`]): CSV and plots in `target/mission/`, the plots
 //! also in `docs/img/`. `-- --no-run` only builds and packs; `-- --mission-only` only runs
-//! the mission from the packed SSP, and `--no-plots` leaves the plots out.
+//! the mission from the packed SSP, and `--no-plots` leaves the plots out; with
+//! `--mission-only`, `--set component.variable=value` overrides a parameter of the mission
+//! and `--out DIR` puts its results elsewhere (`--help` lists the options).
 //!
 //! Missing build tools are installed on first use into `target/tools/`: cargo-zigbuild from
 //! crates.io and zig from the `ziglang` package on PyPI.
@@ -297,14 +299,54 @@ fn smoke_run(target: &Path, fmu_path: &Path) -> Result<(), String> {
     Ok(())
 }
 
+/// The command line of the packager.
+#[derive(clap::Parser)]
+#[command(
+    about = "Builds and packs the FMUs and the SSP of the default mission, then runs them",
+    long_about = None
+)]
+struct Args {
+    /// Build and pack only: no default experiments, no mission
+    #[arg(long, conflicts_with = "mission_only")]
+    no_run: bool,
+    /// Only run the mission from the packed target/fmu/TbccMission.ssp (no build)
+    #[arg(long)]
+    mission_only: bool,
+    /// Leave the mission's plots out
+    #[arg(long)]
+    no_plots: bool,
+    /// Override a parameter or input of a mission component, e.g.
+    /// engine.transition.Mach=3.0 or vehicle.guidance.dynamicPressure=30000 (repeatable)
+    #[arg(
+        long = "set",
+        value_name = "COMPONENT.VARIABLE=VALUE",
+        requires = "mission_only"
+    )]
+    overrides: Vec<fmu::mission::overrides::Override>,
+    /// Folder of the mission's CSV, summary.json and plots [default: target/mission]; the
+    /// README and docs/img are updated only by the default mission into the default folder
+    #[arg(long, value_name = "DIR", requires = "mission_only")]
+    out: Option<PathBuf>,
+    /// Latest end of the mission [s] instead of the SSP's stopTime (it still ends at the
+    /// vehicle's guidance.targetMach)
+    #[arg(long, value_name = "S", requires = "mission_only")]
+    stop_time: Option<f64>,
+}
+
 fn main() {
-    let flag = |name: &str| std::env::args().any(|a| a == name);
-    let skip_run = flag("--no-run");
-    let plots = !flag("--no-plots");
+    let args = <Args as clap::Parser>::parse();
+    let skip_run = args.no_run;
+    let plots = !args.no_plots;
     let root = workspace_root();
     let target = target_dir(&root);
-    if flag("--mission-only") {
-        if let Err(message) = fmu::mission::run_default(&root, &target, plots) {
+    if args.mission_only {
+        let options = fmu::mission::Options {
+            overrides: args.overrides,
+            out: args.out,
+            plots,
+            stop_time: args.stop_time,
+        };
+        if let Err(message) = fmu::mission::run(&root, &target, &options) {
             eprintln!("fmu: {message}");
             std::process::exit(1);
         }

@@ -1,150 +1,200 @@
 //! Command-line tool for the turbofan: one operating point as JSON, or a performance
 //! deck as CSV; and one settled point of the combined engine (turbofan, ramjet or both
-//! behind the shared inlet) as JSON. Usage: `tbcc-turbofan --help`; documentation in
-//! docs/turbofan.md and docs/tbcc.md.
+//! behind the shared inlet) as JSON. Usage: `tbcc-turbofan --help` (clap: an unknown or
+//! misspelled option, or a value outside its range, is an error naming the option);
+//! documentation in docs/turbofan.md and docs/tbcc.md.
 
-use std::collections::HashMap;
 use std::io::Write;
+use std::path::PathBuf;
 use std::process::ExitCode;
 
+mod cli;
+
+use clap::{Args, Parser, Subcommand};
+use cli::within;
+use tbcc::tbcc::mode::ModeSchedule;
+use tbcc::tbcc::plant::DEFAULT_DEFINITION_FILE;
 use tbcc::turbofan::definition::{resources_dir, AltitudeKind, FlightCondition};
 use tbcc::turbofan::{EngineDefinition, OperatingPoint, PowerSetting, Turbofan};
 
-const USAGE: &str = "\
-tbcc-turbofan point [options]   one operating point: performance and every station as JSON
-tbcc-turbofan deck  [options]   CSV deck over a Mach x altitude x throttle grid
-tbcc-turbofan combined [options]
-                                the combined engine (shared inlet, turbofan, ramjet, nozzle,
-                                installation drags) flown at fixed inputs until settled:
-                                installed performance of one engine as JSON
+#[derive(Parser)]
+#[command(
+    name = "tbcc-turbofan",
+    about = "The turbofan and the combined TBCC engine at fixed inputs"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
 
-common options:
-  --engine PATH            engine definition (default: resources/engines/pycycle_mixedflow.json)
-  --geometric              altitudes are geometric (default: geopotential, as pyCycle)
-  --delta-isa K            temperature offset from the standard day, K (default 0)
-point options:
-  --mach M                 flight Mach number (required)
-  --altitude-m H           altitude, m (required)
-  --throttle T             throttle 0 (idle) .. 1 (max dry)      } one of the two
-  --tt4 K                  main-burner exit temperature, K       } (default --throttle 1)
-  --afterburner A          afterburner 0 (off) .. 1 (max)        } at most one
-  --t-ab K                 afterburner exit temperature, K       } (default off)
-deck options:
-  --mach LIST              comma-separated Mach numbers (required)
-  --altitude-m LIST        comma-separated altitudes, m (required)
-  --throttle LIST          comma-separated throttle settings (required)
-  --afterburner A          afterburner setting for every point (default 0)
-  --output PATH            CSV file (default: standard output)
-combined options (the definition is scaled by --scale; --engine names a file in
-resources/engines/):
-  --mach M, --altitude-m H --throttle T (default 1) --afterburner A (default 0)
-  --mode 0|1|2             automatic, turbofan only, ramjet only (default 0)
-  --transition-mach M      (default 2.5)   --tt2-max K (default 580)
-  --scale S                (default 1)     --inlet-design-mach M (default 4)
-  --seconds S              time flown at the inputs before the point is taken (default 15)
-";
+#[derive(Subcommand)]
+enum Command {
+    /// One operating point: performance and every station as JSON
+    Point(PointArgs),
+    /// CSV deck of the turbofan over a Mach x altitude x throttle grid
+    Deck(DeckArgs),
+    /// The combined engine (shared inlet, turbofan, ramjet, nozzle, installation drags)
+    /// flown at fixed inputs until settled: installed performance of one engine as JSON
+    Combined(CombinedArgs),
+}
+
+/// Options every subcommand takes, with the same meaning in each.
+#[derive(Args)]
+struct Common {
+    /// Turbofan definition: a path to a definition file, or a file name in
+    /// resources/engines/
+    #[arg(long, value_name = "FILE", default_value = DEFAULT_DEFINITION_FILE)]
+    engine: PathBuf,
+    /// Altitudes are geometric (default: geopotential, as pyCycle)
+    #[arg(long)]
+    geometric: bool,
+    /// Temperature offset from the standard day [K]
+    #[arg(long, value_name = "K", default_value_t = 0.0, value_parser = within(-35.0, 35.0))]
+    delta_isa: f64,
+}
+
+/// Flight Mach number and altitude of one point.
+#[derive(Args)]
+struct Flight {
+    /// Flight Mach number
+    #[arg(long, value_name = "M", value_parser = within(0.0, 5.0))]
+    mach: f64,
+    /// Altitude [m] (geopotential unless --geometric)
+    #[arg(long, value_name = "H", value_parser = within(0.0, 30_000.0))]
+    altitude_m: f64,
+}
+
+#[derive(Args)]
+struct PointArgs {
+    #[command(flatten)]
+    common: Common,
+    #[command(flatten)]
+    flight: Flight,
+    /// Throttle, 0 (idle) to 1 (maximum dry) [default: 1 unless --tt4]
+    #[arg(long, value_name = "T", value_parser = within(0.0, 1.0), conflicts_with = "tt4")]
+    throttle: Option<f64>,
+    /// Main-burner exit temperature instead of a throttle [K]
+    #[arg(long, value_name = "K", value_parser = within(300.0, 3000.0))]
+    tt4: Option<f64>,
+    /// Afterburner, 0 (off) to 1 (maximum) [default: 0 unless --t-ab]
+    #[arg(long, value_name = "A", value_parser = within(0.0, 1.0), conflicts_with = "t_ab")]
+    afterburner: Option<f64>,
+    /// Afterburner exit temperature instead of a setting [K]
+    #[arg(long, value_name = "K", value_parser = within(300.0, 3000.0))]
+    t_ab: Option<f64>,
+}
+
+#[derive(Args)]
+struct DeckArgs {
+    #[command(flatten)]
+    common: Common,
+    /// Flight Mach numbers, comma-separated
+    #[arg(long, value_name = "LIST", required = true, value_delimiter = ',', value_parser = within(0.0, 5.0))]
+    mach: Vec<f64>,
+    /// Altitudes [m], comma-separated (geopotential unless --geometric)
+    #[arg(long, value_name = "LIST", required = true, value_delimiter = ',', value_parser = within(0.0, 30_000.0))]
+    altitude_m: Vec<f64>,
+    /// Throttle settings, comma-separated, each 0 (idle) to 1 (maximum dry)
+    #[arg(long, value_name = "LIST", required = true, value_delimiter = ',', value_parser = within(0.0, 1.0))]
+    throttle: Vec<f64>,
+    /// Afterburner setting of every point, 0 (off) to 1 (maximum)
+    #[arg(long, value_name = "A", default_value_t = 0.0, value_parser = within(0.0, 1.0))]
+    afterburner: f64,
+    /// CSV file [default: standard output]
+    #[arg(long, value_name = "PATH")]
+    output: Option<PathBuf>,
+}
+
+#[derive(Args)]
+struct CombinedArgs {
+    #[command(flatten)]
+    common: Common,
+    #[command(flatten)]
+    flight: Flight,
+    /// Power demand, 0 to 1 (turbofan idle to maximum dry; ramjet lean to rich)
+    #[arg(long, value_name = "T", default_value_t = 1.0, value_parser = within(0.0, 1.0))]
+    throttle: f64,
+    /// Afterburner, 0 (off) to 1 (maximum)
+    #[arg(long, value_name = "A", default_value_t = 0.0, value_parser = within(0.0, 1.0))]
+    afterburner: f64,
+    /// Mode command: 0 automatic, 1 turbofan only, 2 ramjet only
+    #[arg(long, default_value_t = 0, value_parser = clap::value_parser!(i32).range(0..=2))]
+    mode: i32,
+    /// Flight Mach number at which the automatic transition starts
+    #[arg(long, value_name = "M", default_value_t = ModeSchedule::default().transition_mach, value_parser = within(2.0, 3.5))]
+    transition_mach: f64,
+    /// Fan-face total temperature at which the transition starts early [K]
+    #[arg(long, value_name = "K", default_value_t = ModeSchedule::default().tt2_max, value_parser = within(300.0, 1000.0))]
+    tt2_max: f64,
+    /// Size of one engine relative to the definition
+    #[arg(long, value_name = "S", default_value_t = 1.0, value_parser = within(0.1, 20.0))]
+    scale: f64,
+    /// Design (shock-on-lip) Mach number of the inlet
+    #[arg(long, value_name = "M", default_value_t = 4.0, value_parser = within(3.0, 5.0))]
+    inlet_design_mach: f64,
+    /// Time flown at the inputs before the point is taken [s]
+    #[arg(long, value_name = "S", default_value_t = 15.0, value_parser = within(0.0, 600.0))]
+    seconds: f64,
+}
 
 type CliResult<T> = Result<T, String>;
 
-/// `--key value` pairs and bare `--flag`s.
-struct Arguments {
-    values: HashMap<String, String>,
-    flags: Vec<String>,
-}
-
-impl Arguments {
-    fn parse(args: &[String]) -> CliResult<Arguments> {
-        let mut values = HashMap::new();
-        let mut flags = Vec::new();
-        let mut i = 0;
-        while i < args.len() {
-            let key = args[i]
-                .strip_prefix("--")
-                .ok_or_else(|| format!("unexpected argument {}", args[i]))?;
-            if key == "geometric" {
-                flags.push(key.to_string());
-                i += 1;
-            } else {
-                let value = args
-                    .get(i + 1)
-                    .ok_or_else(|| format!("--{key} needs a value"))?;
-                values.insert(key.to_string(), value.clone());
-                i += 2;
-            }
+impl Common {
+    /// The definition file: `--engine` as a path if it names a file, else the file of that
+    /// name in resources/engines/.
+    fn definition_path(&self) -> PathBuf {
+        if self.engine.is_file() {
+            self.engine.clone()
+        } else {
+            resources_dir().join("engines").join(&self.engine)
         }
-        Ok(Arguments { values, flags })
     }
 
-    fn number(&self, key: &str) -> CliResult<Option<f64>> {
-        self.values
-            .get(key)
-            .map(|v| {
-                v.parse::<f64>()
-                    .ok()
-                    .filter(|x| x.is_finite())
-                    .ok_or_else(|| format!("--{key} {v}: not a finite number"))
-            })
-            .transpose()
-    }
-
-    fn required(&self, key: &str) -> CliResult<f64> {
-        self.number(key)?
-            .ok_or_else(|| format!("--{key} is required"))
-    }
-
-    fn list(&self, key: &str) -> CliResult<Vec<f64>> {
-        let text = self
-            .values
-            .get(key)
-            .ok_or_else(|| format!("--{key} is required"))?;
-        text.split(',')
-            .map(|v| {
-                v.trim()
-                    .parse::<f64>()
-                    .ok()
-                    .filter(|x| x.is_finite())
-                    .ok_or_else(|| format!("--{key}: {v} is not a finite number"))
-            })
-            .collect()
-    }
-
-    fn flight(&self, mach: f64, altitude_m: f64) -> CliResult<FlightCondition> {
-        Ok(FlightCondition {
+    fn flight(&self, mach: f64, altitude_m: f64) -> FlightCondition {
+        FlightCondition {
             mach,
             altitude_m,
-            altitude_kind: if self.flags.iter().any(|f| f == "geometric") {
+            altitude_kind: if self.geometric {
                 AltitudeKind::Geometric
             } else {
                 AltitudeKind::Geopotential
             },
-            temperature_offset_k: self.number("delta-isa")?.unwrap_or(0.0),
-        })
+            temperature_offset_k: self.delta_isa,
+        }
     }
 
     fn engine(&self) -> CliResult<Turbofan> {
-        let path = self.values.get("engine").map_or_else(
-            || resources_dir().join("engines/pycycle_mixedflow.json"),
-            std::path::PathBuf::from,
-        );
+        let path = self.definition_path();
         let definition = EngineDefinition::from_json_path(&path).map_err(|e| e.to_string())?;
         Turbofan::design(definition).map_err(|e| format!("design of {}: {e}", path.display()))
     }
+
+    /// The geometric altitude of `altitude` (geopotential unless `--geometric`).
+    fn geometric_altitude(&self, altitude: f64) -> CliResult<f64> {
+        if self.geometric {
+            Ok(altitude)
+        } else {
+            tbcc::atmosphere::at_geopotential_altitude(altitude, 0.0)
+                .map(|air| air.geometric_altitude)
+                .map_err(|e| e.to_string())
+        }
+    }
 }
 
-fn point(args: &Arguments) -> CliResult<()> {
-    let engine = args.engine()?;
-    let flight = args.flight(args.required("mach")?, args.required("altitude-m")?)?;
+fn point(args: &PointArgs) -> CliResult<()> {
+    let engine = args.common.engine()?;
+    let flight = args.common.flight(args.flight.mach, args.flight.altitude_m);
     let setting = PowerSetting {
-        throttle: args.number("throttle")?.unwrap_or(1.0),
-        afterburner: args.number("afterburner")?.unwrap_or(0.0),
+        throttle: args.throttle.unwrap_or(1.0),
+        afterburner: args.afterburner.unwrap_or(0.0),
     };
     let scheduled = engine
         .operating_point(flight, setting)
         .map_err(|e| e.to_string())?;
     let point = OperatingPoint {
         flight,
-        tt4_k: args.number("tt4")?.unwrap_or(scheduled.tt4_k),
-        afterburner_temperature_k: args.number("t-ab")?.or(scheduled.afterburner_temperature_k),
+        tt4_k: args.tt4.unwrap_or(scheduled.tt4_k),
+        afterburner_temperature_k: args.t_ab.or(scheduled.afterburner_temperature_k),
         inlet_recovery: None,
     };
     let mut solver = engine.off_design_solver();
@@ -163,16 +213,13 @@ fn point(args: &Arguments) -> CliResult<()> {
     Ok(())
 }
 
-fn deck(args: &Arguments) -> CliResult<()> {
-    let engine = args.engine()?;
-    let (machs, altitudes, throttles) = (
-        args.list("mach")?,
-        args.list("altitude-m")?,
-        args.list("throttle")?,
-    );
-    let afterburner = args.number("afterburner")?.unwrap_or(0.0);
-    let mut out: Box<dyn Write> = match args.values.get("output") {
-        Some(path) => Box::new(std::fs::File::create(path).map_err(|e| format!("{path}: {e}"))?),
+fn deck(args: &DeckArgs) -> CliResult<()> {
+    let engine = args.common.engine()?;
+    let afterburner = args.afterburner;
+    let mut out: Box<dyn Write> = match &args.output {
+        Some(path) => {
+            Box::new(std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?)
+        }
         None => Box::new(std::io::stdout()),
     };
     let io = |e: std::io::Error| e.to_string();
@@ -182,10 +229,10 @@ fn deck(args: &Arguments) -> CliResult<()> {
     )
     .map_err(io)?;
     let mut solver = engine.off_design_solver();
-    for &altitude in &altitudes {
-        for &mach in &machs {
-            for &throttle in &throttles {
-                let flight = args.flight(mach, altitude)?;
+    for &altitude in &args.altitude_m {
+        for &mach in &args.mach {
+            for &throttle in &args.throttle {
+                let flight = args.common.flight(mach, altitude);
                 let setting = PowerSetting {
                     throttle,
                     afterburner,
@@ -215,52 +262,38 @@ fn deck(args: &Arguments) -> CliResult<()> {
     Ok(())
 }
 
-/// The geometric altitude of `--altitude-m` (geopotential unless `--geometric`).
-fn geometric(args: &Arguments, altitude: f64) -> CliResult<f64> {
-    if args.flags.iter().any(|f| f == "geometric") {
-        Ok(altitude)
-    } else {
-        tbcc::atmosphere::at_geopotential_altitude(altitude, 0.0)
-            .map(|air| air.geometric_altitude)
-            .map_err(|e| e.to_string())
-    }
-}
-
-fn combined(args: &Arguments) -> CliResult<()> {
-    use tbcc::tbcc::mode::{ModeCommand, ModeSchedule};
+fn combined(args: &CombinedArgs) -> CliResult<()> {
+    use tbcc::tbcc::mode::ModeCommand;
     use tbcc::tbcc::{EngineInputs, EngineState, Plant, PlantParameters};
     let defaults = PlantParameters::repository_default();
     let plant = Plant::build(&PlantParameters {
-        definition_file: args
-            .values
-            .get("engine")
-            .cloned()
-            .unwrap_or(defaults.definition_file),
-        scale: args.number("scale")?.unwrap_or(defaults.scale),
-        inlet_design_mach: args
-            .number("inlet-design-mach")?
-            .unwrap_or(defaults.inlet_design_mach),
+        // An absolute path replaces the resources folder when joined to it.
+        definition_file: std::path::absolute(args.common.definition_path())
+            .map_err(|e| e.to_string())?
+            .to_string_lossy()
+            .into_owned(),
+        scale: args.scale,
+        inlet_design_mach: args.inlet_design_mach,
         resources: defaults.resources,
     })
     .map_err(|e| e.to_string())?;
-    let mode = args.number("mode")?.unwrap_or(0.0);
-    let command = ModeCommand::from_code(mode as i32)
-        .filter(|_| mode.fract() == 0.0)
-        .ok_or_else(|| format!("--mode {mode}: not 0, 1 or 2"))?;
+    let mode = args.mode;
+    let command =
+        ModeCommand::from_code(mode).ok_or_else(|| format!("--mode {mode}: not 0, 1 or 2"))?;
     let schedule = ModeSchedule {
-        transition_mach: args.number("transition-mach")?.unwrap_or(2.5),
-        tt2_max: args.number("tt2-max")?.unwrap_or(580.0),
+        transition_mach: args.transition_mach,
+        tt2_max: args.tt2_max,
         ..ModeSchedule::default()
     };
     let inputs = EngineInputs {
-        mach: args.required("mach")?,
-        altitude: geometric(args, args.required("altitude-m")?)?,
-        delta_isa: args.number("delta-isa")?.unwrap_or(0.0),
-        throttle: args.number("throttle")?.unwrap_or(1.0),
-        afterburner: args.number("afterburner")?.unwrap_or(0.0),
+        mach: args.flight.mach,
+        altitude: args.common.geometric_altitude(args.flight.altitude_m)?,
+        delta_isa: args.common.delta_isa,
+        throttle: args.throttle,
+        afterburner: args.afterburner,
         command,
     };
-    let seconds = args.number("seconds")?.unwrap_or(15.0);
+    let seconds = args.seconds;
     let error = |e: tbcc::tbcc::TbccError| e.to_string();
     let mut engine = EngineState::new(&plant);
     let mut warnings: Vec<String> = engine
@@ -298,15 +331,10 @@ fn combined(args: &Arguments) -> CliResult<()> {
 }
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let result = match args.first().map(String::as_str) {
-        Some("point") => Arguments::parse(&args[1..]).and_then(|a| point(&a)),
-        Some("deck") => Arguments::parse(&args[1..]).and_then(|a| deck(&a)),
-        Some("combined") => Arguments::parse(&args[1..]).and_then(|a| combined(&a)),
-        _ => {
-            print!("{USAGE}");
-            return ExitCode::from(2);
-        }
+    let result = match Cli::parse().command {
+        Command::Point(args) => point(&args),
+        Command::Deck(args) => deck(&args),
+        Command::Combined(args) => combined(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

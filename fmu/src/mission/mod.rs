@@ -12,6 +12,7 @@
 //!
 //! The recorded signals are read after each pass at the communication points.
 
+pub mod overrides;
 pub mod plot;
 pub mod report;
 pub mod ssd;
@@ -145,13 +146,30 @@ pub struct Run {
 pub fn simulate(
     ssp_dir: &Path,
     signals: &[&str],
-    mut done: impl FnMut(&[f64]) -> bool,
-    mut progress: impl FnMut(f64, &Record),
+    done: impl FnMut(&[f64]) -> bool,
+    progress: impl FnMut(f64, &Record),
 ) -> Result<Run, String> {
+    let system = read_system(ssp_dir)?;
+    simulate_system(ssp_dir, &system, signals, done, progress)
+}
+
+/// The `SystemStructure.ssd` of an unpacked SSP folder.
+pub fn read_system(ssp_dir: &Path) -> Result<SystemStructure, String> {
     let ssd_path = ssp_dir.join("SystemStructure.ssd");
     let xml =
         std::fs::read_to_string(&ssd_path).map_err(|e| format!("{}: {e}", ssd_path.display()))?;
-    let system = SystemStructure::parse(&xml)?;
+    SystemStructure::parse(&xml)
+}
+
+/// [`simulate`] with the system given (its parameter values possibly overridden); the FMUs
+/// are those it names under `ssp_dir`.
+pub fn simulate_system(
+    ssp_dir: &Path,
+    system: &SystemStructure,
+    signals: &[&str],
+    mut done: impl FnMut(&[f64]) -> bool,
+    mut progress: impl FnMut(f64, &Record),
+) -> Result<Run, String> {
     let mut fmus = Vec::new();
     for c in &system.components {
         let dir = ssp_dir.join("unpacked").join(&c.name);
@@ -331,22 +349,70 @@ pub fn pack(root: &Path, target: &Path) -> Result<PathBuf, String> {
     Ok(path)
 }
 
+/// How [`run`] flies the mission and where its results go.
+#[derive(Clone, Debug, Default)]
+pub struct Options {
+    /// Parameter values replacing or adding to the SSP's.
+    pub overrides: Vec<overrides::Override>,
+    /// Folder of mission.csv, summary.json and the plots; `target/mission` when `None`.
+    pub out: Option<PathBuf>,
+    /// Write the plots.
+    pub plots: bool,
+    /// Latest end of the mission [s], instead of the SSP's stopTime (the mission still
+    /// ends where the vehicle reaches guidance.targetMach).
+    pub stop_time: Option<f64>,
+}
+
 /// Runs the default mission from the packed SSP, writes `target/mission/mission.csv`,
 /// `target/mission/summary.json` and, unless `plots` is false, the plots (copied to
 /// `docs/img/`) and the summary table of the README; prints progress and the summary.
 pub fn run_default(root: &Path, target: &Path, plots: bool) -> Result<report::Summary, String> {
-    let out = target.join("mission");
+    let options = Options {
+        plots,
+        ..Options::default()
+    };
+    run(root, target, &options)
+}
+
+/// Runs the mission of the packed SSP with `options.overrides`, writes mission.csv,
+/// summary.json and (if `options.plots`) the plots into `options.out`. Only the default
+/// mission into the default folder also updates the README's summary table and
+/// `docs/img/`: a variant or a run elsewhere leaves the repository as it is.
+pub fn run(root: &Path, target: &Path, options: &Options) -> Result<report::Summary, String> {
+    let out = options
+        .out
+        .clone()
+        .unwrap_or_else(|| target.join("mission"));
+    let publish =
+        options.out.is_none() && options.overrides.is_empty() && options.stop_time.is_none();
     let ssp_dir = out.join("ssp");
     let _ = std::fs::remove_dir_all(&ssp_dir);
     let ssp = target.join("fmu").join(format!("{MISSION}.ssp"));
     fmi_importer::unpack(&ssp, &ssp_dir).map_err(|e| e.to_string())?;
-    let ssd_path = ssp_dir.join("SystemStructure.ssd");
-    let system = SystemStructure::parse(
-        &std::fs::read_to_string(&ssd_path).map_err(|e| format!("{}: {e}", ssd_path.display()))?,
-    )?;
+    let mut system = read_system(&ssp_dir)?;
+    overrides::apply(&mut system, &ssp_dir, &options.overrides)?;
+    if let Some(stop) = options.stop_time {
+        if !(stop.is_finite() && stop > system.start_time) {
+            return Err(format!(
+                "--stop-time {stop}: not a time after the start time {} s",
+                system.start_time
+            ));
+        }
+        system.stop_time = stop;
+    }
     let target_mach = report::target_mach(&system)?;
     println!(
-        "{MISSION}: the default mission from {}, to Mach {target_mach}",
+        "{MISSION}: the {} from {}, to Mach {target_mach}",
+        if options.overrides.is_empty() {
+            "default mission".to_string()
+        } else {
+            let set: Vec<String> = options
+                .overrides
+                .iter()
+                .map(|o| format!("{}.{}={}", o.component, o.variable, o.text))
+                .collect();
+            format!("mission with {}", set.join(", "))
+        },
         ssp.display()
     );
     let mach = report::SIGNALS
@@ -354,7 +420,7 @@ pub fn run_default(root: &Path, target: &Path, plots: bool) -> Result<report::Su
         .position(|&s| s == report::MACH)
         .ok_or("the mission records no Mach number")?;
     let reached = |row: &[f64]| row[mach] >= target_mach;
-    let run = simulate(&ssp_dir, &report::SIGNALS, reached, |t, record| {
+    let run = simulate_system(&ssp_dir, &system, &report::SIGNALS, reached, |t, record| {
         let row = record.rows.last().map(Vec::as_slice).unwrap_or_default();
         let value = |name: &str| record.index(name).map(|i| row[i]).unwrap_or(f64::NAN);
         println!(
@@ -380,7 +446,18 @@ pub fn run_default(root: &Path, target: &Path, plots: bool) -> Result<report::Su
     let json = out.join("summary.json");
     std::fs::write(&json, summary.json()).map_err(|e| format!("{}: {e}", json.display()))?;
     println!("  wrote {} and {}", csv.display(), json.display());
-    if !plots {
+    if !options.plots {
+        return Ok(summary);
+    }
+    let transition = summary.transition_start.map(|(_, start)| {
+        (
+            start,
+            summary.transition_end.map_or(summary.final_time, |e| e.1),
+        )
+    });
+    let pngs = plot::plots(record, transition, &out)?;
+    println!("  wrote {} plots into {}", pngs.len(), out.display());
+    if !publish {
         return Ok(summary);
     }
     let readme_path = root.join("README.md");
@@ -393,23 +470,11 @@ pub fn run_default(root: &Path, target: &Path, plots: bool) -> Result<report::Su
     }
     let docs = root.join("docs").join("img");
     std::fs::create_dir_all(&docs).map_err(|e| format!("{}: {e}", docs.display()))?;
-    let transition = summary.transition_start.map(|(_, start)| {
-        (
-            start,
-            summary.transition_end.map_or(summary.final_time, |e| e.1),
-        )
-    });
-    let pngs = plot::plots(record, transition, &out)?;
     for png in &pngs {
         let copy = docs.join(png.file_name().unwrap_or_default());
         std::fs::copy(png, &copy).map_err(|e| format!("{}: {e}", copy.display()))?;
     }
-    println!(
-        "  wrote {} plots into {} (copied to {})",
-        pngs.len(),
-        out.display(),
-        docs.display()
-    );
+    println!("  copied the plots to {}", docs.display());
     Ok(summary)
 }
 

@@ -6,7 +6,7 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 /// The signals the mission records (`component.variable` of the SSP components).
-pub const SIGNALS: [&str; 34] = [
+pub const SIGNALS: [&str; 35] = [
     "vehicle.flight.Mach",
     "vehicle.flight.altitude",
     "vehicle.flight.velocity",
@@ -38,6 +38,7 @@ pub const SIGNALS: [&str; 34] = [
     "engine.inlet.Tt2",
     "engine.inlet.unstarted",
     "engine.turbofan.N1",
+    "engine.turbofan.surgeMargin",
     "engine.mode.current",
     "engine.transition.fraction",
     "engine.limits.overTemperature",
@@ -63,12 +64,16 @@ pub fn target_mach(system: &SystemStructure) -> Result<f64, String> {
 /// mode.current of the engine while the turbofan hands over to the ramjet, and once it has.
 const MODE_TRANSITION: f64 = 1.0;
 const MODE_RAMJET: f64 = 2.0;
+/// mode.current while the turbofan runs alone.
+const MODE_TURBOFAN: f64 = 0.0;
 
 /// The mission in a few numbers.
 #[derive(Clone, Debug)]
 pub struct Summary {
     /// First time at Mach 4 [s] (linear between communication points).
     pub time_to_mach4: Option<f64>,
+    /// Fuel burned by the first time at Mach 4 [kg] (linear between communication points).
+    pub fuel_to_mach4: Option<f64>,
     /// Fuel burned by the end [kg] (vehicle.fuelBurned).
     pub fuel_burned: f64,
     /// Mach number and time where mode.current first is "transition".
@@ -80,6 +85,13 @@ pub struct Summary {
     /// Largest |F − F_start| / F_start of the installed thrust from the start to the end
     /// of the transition (to the end of the run if it does not end).
     pub thrust_deviation: Option<f64>,
+    /// Largest engine-face total temperature before the transition starts (over the whole
+    /// run if it does not) [K].
+    pub tt2_max_before_transition: f64,
+    /// Smallest surge margin of the turbofan while it runs (turbofan and transition modes).
+    pub surge_margin_min: Option<f64>,
+    /// limits.overTemperature was set at some communication point.
+    pub over_temperature: bool,
     pub final_time: f64,
     pub final_mach: f64,
     pub final_altitude: f64,
@@ -93,10 +105,15 @@ impl Summary {
         let thrust = record.column("engine.thrust.installed")?;
         let altitude = record.column("vehicle.flight.altitude")?;
         let fuel = record.column("vehicle.vehicle.fuelBurned")?;
-        let time_to_mach4 = (1..t.len()).find(|&i| mach[i] >= 4.0).map(|i| {
-            let s = (4.0 - mach[i - 1]) / (mach[i] - mach[i - 1]);
-            t[i - 1] + s * (t[i] - t[i - 1])
-        });
+        // Linear between the communication points around the first at Mach 4.
+        let at_mach4 = |x: &[f64]| {
+            (1..t.len()).find(|&i| mach[i] >= 4.0).map(|i| {
+                let s = (4.0 - mach[i - 1]) / (mach[i] - mach[i - 1]);
+                x[i - 1] + s * (x[i] - x[i - 1])
+            })
+        };
+        let time_to_mach4 = at_mach4(t);
+        let fuel_to_mach4 = at_mach4(&fuel);
         let start = mode.iter().position(|&m| m == MODE_TRANSITION);
         let end = start.and_then(|s| (s..t.len()).find(|&i| mode[i] == MODE_RAMJET));
         let (thrust_at_transition, thrust_deviation) = match start {
@@ -111,14 +128,35 @@ impl Summary {
             }
             None => (None, None),
         };
+        let tt2 = record.column("engine.inlet.Tt2")?;
+        let before = start.unwrap_or(t.len());
+        let tt2_max_before_transition = tt2[..before.max(1)]
+            .iter()
+            .copied()
+            .fold(f64::NEG_INFINITY, f64::max);
+        let margin = record.column("engine.turbofan.surgeMargin")?;
+        let surge_margin_min = mode
+            .iter()
+            .zip(&margin)
+            .filter(|(&m, _)| m == MODE_TURBOFAN || m == MODE_TRANSITION)
+            .map(|(_, &sm)| sm)
+            .reduce(f64::min);
+        let over_temperature = record
+            .column("engine.limits.overTemperature")?
+            .iter()
+            .any(|&x| x != 0.0);
         let last = t.len() - 1;
         Ok(Summary {
             time_to_mach4,
+            fuel_to_mach4,
             fuel_burned: fuel[last],
             transition_start: start.map(|i| (mach[i], t[i])),
             transition_end: end.map(|i| (mach[i], t[i])),
             thrust_at_transition,
             thrust_deviation,
+            tt2_max_before_transition,
+            surge_margin_min,
+            over_temperature,
             final_time: t[last],
             final_mach: mach[last],
             final_altitude: altitude[last],
@@ -130,6 +168,7 @@ impl Summary {
         let number = |x: Option<f64>| x.map_or("null".to_string(), |x| format!("{x}"));
         let fields = [
             ("time_to_mach4", number(self.time_to_mach4)),
+            ("fuel_to_mach4", number(self.fuel_to_mach4)),
             ("fuel_burned", number(Some(self.fuel_burned))),
             (
                 "transition_start_mach",
@@ -149,6 +188,12 @@ impl Summary {
             ),
             ("thrust_at_transition", number(self.thrust_at_transition)),
             ("thrust_deviation", number(self.thrust_deviation)),
+            (
+                "tt2_max_before_transition",
+                number(Some(self.tt2_max_before_transition)),
+            ),
+            ("surge_margin_min", number(self.surge_margin_min)),
+            ("over_temperature", self.over_temperature.to_string()),
             ("final_time", number(Some(self.final_time))),
             ("final_mach", number(Some(self.final_mach))),
             ("final_altitude", number(Some(self.final_altitude))),
@@ -309,11 +354,15 @@ mod tests {
     fn summary() -> Summary {
         Summary {
             time_to_mach4: Some(250.0),
+            fuel_to_mach4: Some(1.8e4),
             fuel_burned: 2.0e4,
             transition_start: Some((2.5, 200.0)),
             transition_end: None,
             thrust_at_transition: Some(2.5e5),
             thrust_deviation: Some(0.05),
+            tt2_max_before_transition: 560.0,
+            surge_margin_min: Some(0.12),
+            over_temperature: false,
             final_time: 270.0,
             final_mach: 4.5,
             final_altitude: 22_900.0,
