@@ -19,10 +19,6 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import cloudpickle
-
-from . import tasks
-
 RESULT_COLUMNS = ["status", "message", "wall_time"]
 
 
@@ -128,12 +124,13 @@ class Progress:
 def connect(scheduler=None, workers=None):
     """A Dask client: on the scheduler at `scheduler` (e.g. tcp://10.0.0.5:8786) if given,
     else on a new local cluster of `workers` processes (default: one per core) with one
-    thread each, bound to 127.0.0.1. Returns (client, cluster or None)."""
+    thread each, bound to 127.0.0.1. Returns (client, cluster or None).
+
+    The scheduler and the workers of an existing cluster unpickle the tasks, which name
+    functions of this package: they need the checkout on their PYTHONPATH (it must be at
+    the same path everywhere anyway, for the binaries and the packed SSP)."""
     from dask.distributed import Client, LocalCluster
 
-    # The workers need not have this package installed: the task code travels with the
-    # tasks (the binaries and FMUs must be at the same paths on every worker).
-    cloudpickle.register_pickle_by_value(tasks)
     if scheduler:
         return Client(scheduler, timeout="30s"), None
     cluster = LocalCluster(

@@ -2,9 +2,10 @@
 binaries in a subprocess. A task never raises for a run that fails: it returns the row with
 status "failed" and the binary's message, so the study records it and goes on.
 
-The functions take and return plain values (str, float, dict), so that any worker with the
-same files at the same paths (this machine, or a cluster on a shared file system) can run
-them; the runner ships this module to the workers by value.
+The functions take and return plain values (str, float, dict) and import nothing beyond
+the standard library, so that any worker with the same files at the same paths (this
+machine, or a cluster on a shared file system) and the checkout on its PYTHONPATH can run
+them.
 """
 
 import json

@@ -66,7 +66,7 @@ def test_overrides_failures_and_rerun(tmp_path, binaries):
         assert float(target) <= final < float(target) + 0.01
         assert ok["transition_start_mach"] == ""  # never reached
         assert float(ok["tt2_max_before_transition"]) > 288.0
-        assert 0.0 < float(ok["surge_margin_min"]) < 1.0
+        assert 0.0 < float(ok["surge_margin_min"]) < 100.0  # percent, as pyCycle's SMN
         bad = rows[f"vehicle.guidance.targetMach={target};engine.transition.Mach=9"]
         assert bad["status"] == "failed"
         assert "transition.Mach" in bad["message"] and "3.5" in bad["message"], bad["message"]
@@ -172,8 +172,9 @@ def test_study_on_a_scheduler_and_two_worker_processes(tmp_path, binaries):
     def start(*args):
         log = open(tmp_path / f"dask-{len(started)}.log", "w")
         logs.append(log)
-        # Workers run in tmp_path: the task code travels with the tasks (by value).
-        started.append(subprocess.Popen([str(dask), *args], cwd=tmp_path, stdout=log,
+        # As on a cluster: elsewhere, with the checkout on the PYTHONPATH.
+        env = {**os.environ, "PYTHONPATH": str(REPO_ROOT)}
+        started.append(subprocess.Popen([str(dask), *args], cwd=tmp_path, env=env, stdout=log,
                                         stderr=subprocess.STDOUT, start_new_session=True))
 
     try:
