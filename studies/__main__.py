@@ -6,8 +6,9 @@
     python -m studies bench                 # missions per second on one and two workers
 
 Every study runs on a local cluster of this machine's cores unless --scheduler names an
-existing Dask scheduler (tcp://HOST:8786); the binaries and the packed SSP must then be at
-the same paths on every worker.
+existing Dask scheduler (tcp://HOST:8786); the checkout (binaries, packed SSP, this
+package) must then be at the same path on every machine and on the PYTHONPATH of the
+scheduler and the workers.
 """
 
 import argparse

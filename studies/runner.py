@@ -2,7 +2,8 @@
 of this machine's cores or on an existing scheduler, gathered into one CSV table.
 
 * The table has one row per run: a key naming the run, its parameters, the figures, and
-  `status` ("ok" or "failed"), `message` and `wall_time` [s]. Rows are appended as runs
+  `status` ("ok", "warning": it ran but warned, or "failed"), `message` and `wall_time`
+  [s]. Rows are appended as runs
   end, so an interrupted study keeps what it did; at the end the table is rewritten in the
   study's order.
 * A failed run (the binary's error, a timeout, a lost worker) is a row with status
@@ -60,7 +61,7 @@ class Table:
 
     def done(self, key, retry_failed=False):
         row = self.rows.get(key)
-        return row is not None and (row["status"] == "ok" or not retry_failed)
+        return row is not None and (row["status"] != "failed" or not retry_failed)
 
     @staticmethod
     def cell(value):
@@ -165,9 +166,9 @@ def run_study(client, runs, table, retry_failed=False, progress=True):
         except Exception as e:  # a lost worker or a task that raised: recorded, not fatal
             figures = {"status": "failed", "message": f"{type(e).__name__}: {e}"}
         row = {"key": run.key, **run.parameters, **figures}
-        failed += row["status"] != "ok"
+        failed += row["status"] == "failed"
         table.append(row)
         if bar:
-            bar.update(row["status"] != "ok")
+            bar.update(row["status"] == "failed")
     table.rewrite(keys)
     return len(todo), skipped, failed

@@ -77,8 +77,9 @@ def _finite_or_none(x):
 
 def _run(command, timeout, blank, parse):
     """Runs `command`; `parse(stdout)` gives the figures of a run that exits 0 (and a
-    message, e.g. warnings). Returns `blank` updated with them, status, message and wall
-    time; a failure of any kind is a row with status "failed"."""
+    message, e.g. warnings). Returns `blank` updated with them, status ("ok", "warning"
+    with the message, "failed"), message and wall time; a failure of any kind is a row
+    with status "failed"."""
     started = time.perf_counter()
     try:
         done = subprocess.run(command, capture_output=True, text=True, timeout=timeout)
@@ -87,7 +88,9 @@ def _run(command, timeout, blank, parse):
         else:
             figures, message = parse(done.stdout)
             blank = {**blank, **figures}
-            status = "ok"
+            # A run that ended but warned (e.g. a deck point where the turbofan could not
+            # be solved and shut down) is not a plain "ok".
+            status = "warning" if message else "ok"
     except subprocess.TimeoutExpired:
         status, message = "failed", f"timed out after {timeout} s"
     except (OSError, ValueError, KeyError, TypeError) as e:
