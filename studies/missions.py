@@ -135,6 +135,9 @@ def summary_markdown(assessed, tt2_limit):
              "least time to Mach 4 among them | thrust limit fails at | started early at | "
              "over Tt2Max at | Mach 4 not reached at |",
              "|---|---|---|---|---|---|---|---|"]
+    def ran(a):
+        return a["status"] == "ok"
+
     for q in sorted({a["q"] for a in assessed}):
         climb = [a for a in assessed if a["q"] == q]
         allowed = [a for a in climb if a["allowed"]]
@@ -144,10 +147,10 @@ def summary_markdown(assessed, tt2_limit):
             f"| {q / 1000:g} kPa | {_span([a['mach'] for a in allowed])} | "
             + (f"Mach {best['mach']:.1f}: {best['fuel']:.0f} kg" if best else "none") + " | "
             + (f"Mach {fastest['mach']:.1f}: {fastest['time']:.1f} s" if fastest else "none")
-            + f" | {_span([a['mach'] for a in climb if a['status'] == 'ok' and not a['thrust_ok']])}"
+            + f" | {_span([a['mach'] for a in climb if ran(a) and not a['thrust_ok']])}"
             f" | {_span([a['mach'] for a in climb if a['early']])}"
             f" | {_span([a['mach'] for a in climb if a['over_temperature']])}"
-            f" | {_span([a['mach'] for a in climb if a['status'] == 'ok' and not a['reached']])} |")
+            f" | {_span([a['mach'] for a in climb if ran(a) and not a['reached']])} |")
     failed = [a for a in assessed if a["status"] != "ok"]
     if failed:
         lines += ["", "Missions that failed:", ""]

@@ -17,6 +17,7 @@ import math
 import os
 import sys
 import time
+import uuid
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -154,10 +155,14 @@ def run_study(client, runs, table, retry_failed=False, progress=True):
         print(f"{skipped} of {len(runs)} runs are in {table.path} already: skipped",
               file=sys.stderr)
     bar = Progress(len(todo)) if progress and todo else None
-    # pure=False: a run is a process with side effects on the file system, not a value
-    # to cache; the key keeps the dashboard readable.
-    futures = {client.submit(r.function, *r.args, key=f"run-{i}-{r.key}", pure=False): r
-               for i, r in enumerate(todo)}
+    # A run is a process with side effects, not a value to cache: each task key is new
+    # (two studies on one scheduler never share results) and names the run for the
+    # dashboard.
+    token = uuid.uuid4().hex[:8]
+    futures = {
+        client.submit(r.function, *r.args, key=f"run-{token}-{i}-{r.key}", pure=False): r
+        for i, r in enumerate(todo)
+    }
     failed = 0
     for future in as_completed(futures):
         run = futures[future]

@@ -17,7 +17,6 @@ import sys
 import time
 from pathlib import Path
 
-import numpy as np
 import pytest
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
@@ -231,5 +230,6 @@ def test_the_paper_study_assessment_applies_both_constraints():
     assert assessed[3.2]["early"] and not assessed[3.2]["allowed"]
     assert not assessed[2.6]["allowed"]
     text = missions.summary_markdown(list(assessed.values()), 580.0)
-    assert "| 50 kPa | 2.5 | Mach 2.5: 20000 kg | Mach 2.5: 250.0 s | 2.0 | 3.2 | none | none |" in text
+    assert ("| 50 kPa | 2.5 | Mach 2.5: 20000 kg | Mach 2.5: 250.0 s | 2.0 | 3.2 | none | none |"
+            in text)
     assert "boom" in text
