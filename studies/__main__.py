@@ -1,6 +1,6 @@
 """`python -m studies`: trade studies of the TBCC engine on Dask (docs/studies.md).
 
-    python -m studies missions --set engine.transition.Mach=2.5,3 --set vehicle.aero.dragFactor=1,1.1
+    python -m studies missions --set engine.transition.Mach=2,3 --set vehicle.aero.dragFactor=1,1.1
     python -m studies transition            # the paper's study, figures and summary
     python -m studies deck --mach 0.5,1,2 --altitude 0,10000 --throttle 0.5,1
     python -m studies bench                 # missions per second on one and two workers
