@@ -228,7 +228,7 @@ fn help_is_generated_for_every_subcommand() {
 fn engine_is_a_path_or_a_resource_name_in_every_subcommand() {
     let name = "pycycle_mixedflow.json";
     let path = format!(
-        "{}/fmu/tbcc_engine/resources/engines/{name}",
+        "{}/resources/engines/{name}",
         env!("CARGO_MANIFEST_DIR")
     );
     let point = |engine: &str| {
