@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TbccEngine" guid="{6173ea4f-3abf-7d0c-02fc-7434f450a237}" description="Turbine-based combined-cycle engine (parallel turbofan and ramjet sharing a mixed-compression inlet and a nozzle): installed performance for vehicle trajectory simulation" version="0.1.0" generationTool="tbcc FMI export layer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TbccEngine" guid="{4037ef06-b0b1-9082-8866-d3994814b7d1}" description="Turbine-based combined-cycle engine (parallel turbofan and ramjet sharing a mixed-compression inlet and a nozzle): installed performance for vehicle trajectory simulation" version="0.1.0" generationTool="tbcc FMI export layer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TbccEngine" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -148,7 +148,7 @@
     <ScalarVariable name="engine.definition" valueReference="22" description="Turbofan definition file in the FMU's resources/engines/" causality="parameter" variability="fixed" initial="exact">
       <String start="pycycle_mixedflow.json"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.subStep" valueReference="23" description="Longest internal sub-step of the engine dynamics" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.subStep" valueReference="23" description="Longest internal sub-step of the engine dynamics; a communication step holds at most 1000 of them (fmi2DoStep refuses a longer step with fmi2Error)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0001" max="0.1" start="0.02"/>
     </ScalarVariable>
     <ScalarVariable name="thrust.installed" valueReference="24" description="Installed thrust: net thrust minus the installation drags (negative when they exceed it)" causality="output" variability="continuous" initial="calculated">
@@ -256,13 +256,13 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="4" dependencies="1 2 3 11 12 13"/>
-      <Unknown index="5" dependencies="1 2 3 11 12 13"/>
-      <Unknown index="6" dependencies="1 2 3 11 12 13"/>
-      <Unknown index="7" dependencies="1 2 3 11 12 13"/>
-      <Unknown index="8" dependencies="1 2 3 11 12 13"/>
-      <Unknown index="9" dependencies="1 2 3 11 12 13"/>
-      <Unknown index="10" dependencies="1 2 3 11 12 13"/>
+      <Unknown index="4" dependencies="2 3"/>
+      <Unknown index="5" dependencies="2 3"/>
+      <Unknown index="6" dependencies="2 3"/>
+      <Unknown index="7" dependencies="2 3"/>
+      <Unknown index="8" dependencies="1 2 3"/>
+      <Unknown index="9" dependencies="1 2 3"/>
+      <Unknown index="10" dependencies="1 2 3"/>
       <Unknown index="25" dependencies="1 2 3 11 12 13"/>
       <Unknown index="26" dependencies="1 2 3 11 12 13"/>
       <Unknown index="27" dependencies="1 2 3 11 12 13"/>
@@ -299,13 +299,13 @@
       <Unknown index="58" dependencies="1 2 3 11 12 13"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="4" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="5" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="6" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="7" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="8" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="9" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="10" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
+      <Unknown index="4" dependencies="2 3"/>
+      <Unknown index="5" dependencies="2 3"/>
+      <Unknown index="6" dependencies="2 3"/>
+      <Unknown index="7" dependencies="2 3"/>
+      <Unknown index="8" dependencies="1 2 3"/>
+      <Unknown index="9" dependencies="1 2 3"/>
+      <Unknown index="10" dependencies="1 2 3"/>
       <Unknown index="25" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
       <Unknown index="26" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
       <Unknown index="27" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>

@@ -1,7 +1,8 @@
 //! `cargo run --release -p fmu`: builds every FMU of the project and packs it.
 //!
-//! For each model it builds the release cdylib against glibc 2.17 with cargo-zigbuild (so the
-//! binary loads on old distributions), writes modelDescription.xml from the model's variable
+//! For each model it builds the release cdylib with cargo-zigbuild for linux64 against glibc
+//! 2.17 (so the binary loads on old distributions) and with cargo and mingw-w64 for win64
+//! (x86_64-pc-windows-gnu; the Rust target is added with rustup when missing), writes modelDescription.xml from the model's variable
 //! table (and the committed copy under `modelDescription/`), packs
 //! `target/fmu/<Model>.fmu` with the binary, resources and documentation, then loads the
 //! packed FMU as an importer does and runs its default experiment. Then it packs the SSP
@@ -22,6 +23,7 @@ use tbcc::fmi::{documentation, FmuModel, ModelDescription};
 struct Export {
     description: ModelDescription,
     package: &'static str,
+    /// The cdylib's name: `lib<name>.so` on Linux, `<name>.dll` on Windows.
     library: &'static str,
     crate_dir: &'static str,
     overview: &'static str,
@@ -32,7 +34,7 @@ fn exports() -> Result<Vec<Export>, String> {
         Export {
             description: ModelDescription::new(tbcc::models::TbccEngine::info())?,
             package: "tbcc-engine-fmu",
-            library: "libtbcc_engine.so",
+            library: "tbcc_engine",
             crate_dir: "fmu/tbcc_engine",
             overview:
                 "<p>The engine a vehicle trajectory simulation couples to: it takes the flight \
@@ -44,7 +46,7 @@ fn exports() -> Result<Vec<Export>, String> {
         Export {
             description: ModelDescription::new(tbcc::models::HypersonicVehicle::info())?,
             package: "hypersonic-vehicle-fmu",
-            library: "libhypersonic_vehicle.so",
+            library: "hypersonic_vehicle",
             crate_dir: "fmu/hypersonic_vehicle",
             overview:
                 "<p>The vehicle the TBCC engine flies in: a point mass in the vertical plane \
@@ -57,9 +59,67 @@ fn exports() -> Result<Vec<Export>, String> {
     ])
 }
 
-const TARGET: &str = "x86_64-unknown-linux-gnu";
-/// The glibc the binary is linked against: what manylinux2014 and CentOS 7 have.
-const GLIBC: &str = "2.17";
+/// A platform the FMUs carry a binary for.
+struct Platform {
+    /// The Rust target triple.
+    target: &'static str,
+    /// What cargo-zigbuild is given (the triple with the glibc version), or None for a plain
+    /// cargo build with the target's default linker.
+    zig_target: Option<&'static str>,
+    /// The linker a plain cargo build needs, and the Debian package that has it.
+    linker: Option<(&'static str, &'static str)>,
+    /// The FMI 2.0 folder under `binaries/` and the binary's extension.
+    folder: &'static str,
+    extension: &'static str,
+}
+
+/// linux64 linked against glibc 2.17 (what manylinux2014 and CentOS 7 have), and win64
+/// (x86_64-pc-windows-gnu: it needs only the system DLLs of Windows). The win64 DLL is linked
+/// by mingw-w64's GNU ld, Rust's default for that target, which exports exactly what rustc
+/// lists in its .def file; zig's lld drops that file and then exports every symbol.
+const PLATFORMS: [Platform; 2] = [
+    Platform {
+        target: "x86_64-unknown-linux-gnu",
+        zig_target: Some("x86_64-unknown-linux-gnu.2.17"),
+        linker: None,
+        folder: "linux64",
+        extension: "so",
+    },
+    Platform {
+        target: "x86_64-pc-windows-gnu",
+        zig_target: None,
+        linker: Some(("x86_64-w64-mingw32-gcc", "gcc-mingw-w64-x86-64")),
+        folder: "win64",
+        extension: "dll",
+    },
+];
+
+impl Platform {
+    fn library_file(&self, library: &str) -> String {
+        match self.extension {
+            "so" => format!("lib{library}.so"),
+            extension => format!("{library}.{extension}"),
+        }
+    }
+}
+
+/// Installs the Rust standard library of `target` with rustup when it is missing.
+fn rust_target(target: &str) -> Result<(), String> {
+    let installed = Command::new("rustup")
+        .args(["target", "list", "--installed"])
+        .output()
+        .map(|o| {
+            String::from_utf8_lossy(&o.stdout)
+                .lines()
+                .any(|l| l == target)
+        })
+        .unwrap_or(false);
+    if installed {
+        return Ok(());
+    }
+    eprintln!("installing the Rust target {target} with rustup (first build only)");
+    run(Command::new("rustup").args(["target", "add", target]))
+}
 
 fn workspace_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -134,25 +194,46 @@ fn build_tools(target: &Path) -> Result<(PathBuf, Option<PathBuf>), String> {
     Ok((zigbuild, Some(python)))
 }
 
-fn build_library(root: &Path, target: &Path, export: &Export) -> Result<PathBuf, String> {
-    let (zigbuild, python) = build_tools(target)?;
-    let mut command = Command::new(zigbuild);
+fn build_library(
+    root: &Path,
+    target: &Path,
+    export: &Export,
+    platform: &Platform,
+) -> Result<PathBuf, String> {
+    rust_target(platform.target)?;
+    let mut command = match platform.zig_target {
+        Some(zig_target) => {
+            let (zigbuild, python) = build_tools(target)?;
+            let mut command = Command::new(zigbuild);
+            command.args(["zigbuild", "--target", zig_target]);
+            if let Some(python) = python {
+                command.env("CARGO_ZIGBUILD_PYTHON_PATH", python);
+            }
+            command
+        }
+        None => {
+            if let Some((linker, package)) = platform.linker {
+                if !succeeds(Command::new(linker).arg("--version")) {
+                    return Err(format!(
+                        "the {} binary needs the linker {linker}: on Debian, apt-get install \
+                         --no-install-recommends {package}",
+                        platform.folder
+                    ));
+                }
+            }
+            let mut command = Command::new("cargo");
+            command.args(["build", "--target", platform.target]);
+            command
+        }
+    };
     command
         .current_dir(root)
-        .args([
-            "zigbuild",
-            "--release",
-            "--quiet",
-            "-p",
-            export.package,
-            "--target",
-        ])
-        .arg(format!("{TARGET}.{GLIBC}"));
-    if let Some(python) = python {
-        command.env("CARGO_ZIGBUILD_PYTHON_PATH", python);
-    }
+        .args(["--release", "--quiet", "-p", export.package]);
     run(&mut command)?;
-    Ok(target.join(TARGET).join("release").join(export.library))
+    Ok(target
+        .join(platform.target)
+        .join("release")
+        .join(platform.library_file(export.library)))
 }
 
 fn add_file(
@@ -203,7 +284,13 @@ fn update_readme(root: &Path, export: &Export) -> Result<(), String> {
     Ok(())
 }
 
-fn pack(root: &Path, target: &Path, export: &Export, library: &Path) -> Result<PathBuf, String> {
+/// Packs the FMU with one binary per platform, given as (platform, built library).
+fn pack(
+    root: &Path,
+    target: &Path,
+    export: &Export,
+    libraries: &[(&Platform, PathBuf)],
+) -> Result<PathBuf, String> {
     let name = export.description.info.name;
     let xml = &export.description.xml;
     let committed = root.join("modelDescription").join(format!("{name}.xml"));
@@ -216,8 +303,11 @@ fn pack(root: &Path, target: &Path, export: &Export, library: &Path) -> Result<P
     let file = std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     add_file(&mut zip, "modelDescription.xml", xml.as_bytes())?;
-    let binary = std::fs::read(library).map_err(|e| format!("{}: {e}", library.display()))?;
-    add_file(&mut zip, &format!("binaries/linux64/{name}.so"), &binary)?;
+    for (platform, library) in libraries {
+        let binary = std::fs::read(library).map_err(|e| format!("{}: {e}", library.display()))?;
+        let entry = format!("binaries/{}/{name}.{}", platform.folder, platform.extension);
+        add_file(&mut zip, &entry, &binary)?;
+    }
     let page = documentation::html_page(
         &export.description.info,
         &export.description.guid,
@@ -312,8 +402,11 @@ fn main() {
     }
     let result = exports().and_then(|exports| {
         for export in &exports {
-            let library = build_library(&root, &target, export)?;
-            let fmu = pack(&root, &target, export, &library)?;
+            let libraries = PLATFORMS
+                .iter()
+                .map(|p| Ok((p, build_library(&root, &target, export, p)?)))
+                .collect::<Result<Vec<_>, String>>()?;
+            let fmu = pack(&root, &target, export, &libraries)?;
             update_readme(&root, export)?;
             println!("wrote {}", fmu.display());
             if !skip_run {

@@ -53,7 +53,7 @@ fn the_default_mission_conserves_fuel_and_keeps_thrust_through_the_transition() 
     // Fuel: the vehicle holds each step's fuel flow, so its fuel burned is exactly the sum
     // of count × flow × h, and its mass loss is the fuel burned.
     let count = match system
-        .component("vehicle")
+        .component("HypersonicVehicle")
         .unwrap()
         .parameters
         .iter()
@@ -62,9 +62,9 @@ fn the_default_mission_conserves_fuel_and_keeps_thrust_through_the_transition() 
         Some((_, Value::Integer(n))) => f64::from(*n),
         other => panic!("vehicle engine.count in the SSP: {other:?}"),
     };
-    let flow = r.column("engine.fuel.massFlow").unwrap();
-    let burned = r.column("vehicle.vehicle.fuelBurned").unwrap();
-    let mass = r.column("vehicle.vehicle.mass").unwrap();
+    let flow = r.column("TbccEngine.fuel.massFlow").unwrap();
+    let burned = r.column("HypersonicVehicle.vehicle.fuelBurned").unwrap();
+    let mass = r.column("HypersonicVehicle.vehicle.mass").unwrap();
     let integral: f64 = flow[..flow.len() - 1]
         .iter()
         .map(|f| count * f * system.step_size)

@@ -318,51 +318,42 @@ fn type_element(v: &Variable) -> TypeElement<'_> {
     }
 }
 
-/// Outputs depend on every input (the model's outputs are algebraic in its inputs at the
-/// communication points); initial unknowns also on the parameters, which are known then.
+/// Outputs list the inputs they depend on directly, initial unknowns also the parameters
+/// (ModelStructure, FMI 2.0 section 2.2.8), as the variable table declares them. An empty
+/// list means no dependency at all; the attribute is always written, because an absent one
+/// would mean a dependency on every known.
 fn model_structure(info: &ModelInfo) -> ModelStructure {
-    let indices = |keep: &dyn Fn(&Variable) -> bool| -> Vec<usize> {
-        info.variables
-            .iter()
-            .enumerate()
-            .filter(|(_, v)| keep(v))
-            .map(|(i, _)| i + 1)
-            .collect()
-    };
-    let join = |list: &[usize]| {
+    // ModelStructure indices count from 1 in ModelVariables order, i.e. value reference + 1.
+    let join = |list: Vec<u32>| {
         list.iter()
-            .map(|i| i.to_string())
+            .map(|vr| (vr + 1).to_string())
             .collect::<Vec<_>>()
             .join(" ")
     };
-    let inputs = join(&indices(&|v| v.causality == Causality::Input));
-    let knowns_at_start = join(&indices(&|v| {
-        v.causality == Causality::Input || v.initial() == Some(Initial::Exact)
-    }));
-    let outputs = indices(&|v| v.causality == Causality::Output);
-    let initial_unknowns = indices(&|v| {
-        (v.causality == Causality::Output && v.initial() == Some(Initial::Calculated))
-            || v.causality == Causality::CalculatedParameter
-    });
+    let unknowns = |keep: &dyn Fn(&Variable) -> bool,
+                    dependencies: &dyn Fn(&Variable) -> Vec<u32>| Unknowns {
+        unknowns: info
+            .variables
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| keep(v))
+            .map(|(i, v)| Unknown {
+                index: i + 1,
+                dependencies: join(dependencies(v)),
+            })
+            .collect(),
+    };
     ModelStructure {
-        outputs: Unknowns {
-            unknowns: outputs
-                .into_iter()
-                .map(|index| Unknown {
-                    index,
-                    dependencies: inputs.clone(),
-                })
-                .collect(),
-        },
-        initial_unknowns: Unknowns {
-            unknowns: initial_unknowns
-                .into_iter()
-                .map(|index| Unknown {
-                    index,
-                    dependencies: knowns_at_start.clone(),
-                })
-                .collect(),
-        },
+        outputs: unknowns(&|v| v.causality == Causality::Output, &|v| {
+            info.output_dependencies(v)
+        }),
+        initial_unknowns: unknowns(
+            &|v| {
+                (v.causality == Causality::Output && v.initial() == Some(Initial::Calculated))
+                    || v.causality == Causality::CalculatedParameter
+            },
+            &|v| info.initial_dependencies(v),
+        ),
     }
 }
 

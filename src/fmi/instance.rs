@@ -416,7 +416,7 @@ impl<M: FmuModel> Instance<M> {
                 Scalar::Integer(x) => Some(f64::from(*x)),
                 _ => None,
             };
-            if let Some(x) = number.filter(|&x| !v.accepts(x)) {
+            if let Some(x) = number.filter(|&x| !v.accepts(x) && v.clamp_round_off(x).is_none()) {
                 return self.usage_error(
                     function,
                     &format!(
@@ -428,7 +428,21 @@ impl<M: FmuModel> Instance<M> {
                 );
             }
         }
-        for (&vr, value) in vrs.iter().zip(values) {
+        for (&vr, mut value) in vrs.iter().zip(values) {
+            if let Scalar::Real(x) = value {
+                let v = &self.description.info.variables[vr as usize];
+                if !v.accepts(x) {
+                    let clamped = v.clamp_round_off(x).unwrap_or(x);
+                    self.logger.trace(|| {
+                        format!(
+                            "{function}: {} = {x:e} is outside {} by round-off only; {clamped:e} is used",
+                            v.name,
+                            v.range_text()
+                        )
+                    });
+                    value = Scalar::Real(clamped);
+                }
+            }
             if let Some(slot) = self.values.scalar_mut(vr) {
                 if *slot != value {
                     *slot = value;
@@ -578,6 +592,20 @@ impl<M: FmuModel> Instance<M> {
             let end = current + step;
             if end > stop + TIME_TOLERANCE * stop.abs().max(1.0) {
                 return self.usage_error(F, &format!("the step to t = {end} passes the stop time {stop} set in fmi2SetupExperiment"));
+            }
+        }
+        if let Some(largest) = self.model.largest_step(&self.values) {
+            if step > largest * (1.0 + TIME_TOLERANCE) {
+                return self.usage_error(
+                    F,
+                    &format!(
+                        "communicationStepSize = {} s is longer than the largest step this \
+                         model finishes in bounded time with its present parameters, {} s; \
+                         split it into shorter steps (the step was not taken)",
+                        super::variables::number_text(step),
+                        super::variables::number_text(largest)
+                    ),
+                );
             }
         }
         let result = self

@@ -31,8 +31,8 @@ pub use instance::Instance;
 pub use logger::{Category, Logger, Record, Status};
 pub use state::{Function, State};
 pub use variables::{
-    Causality, DefaultExperiment, DisplayUnit, Initial, ModelInfo, Scalar, Unit, Values,
-    Variability, Variable, VariableId, VariableType,
+    Causality, DefaultExperiment, Dependencies, DisplayUnit, Initial, ModelInfo, Scalar, Unit,
+    Values, Variability, Variable, VariableId, VariableType,
 };
 
 use std::path::PathBuf;
@@ -111,6 +111,13 @@ pub trait FmuModel:
         log: &Logger,
     ) -> Result<Status, ModelError> {
         self.evaluate(time, values, log)
+    }
+
+    /// The longest communication step the model finishes in bounded time with these
+    /// parameters, if it has such a limit; the layer refuses longer steps with fmi2Error
+    /// before calling [`FmuModel::do_step`], and the instance stays usable.
+    fn largest_step(&self, _values: &Values) -> Option<f64> {
+        None
     }
 
     /// Advances from `time` by `step` with the inputs held, and leaves the outputs at the

@@ -13,11 +13,17 @@ crate::variable_table! {
         Gain => Variable::real("k", "fixed parameter").parameter(2.0).range(0.0, 100.0),
         Offset => Variable::real("b", "tunable parameter").tunable_parameter(0.0),
         Failure => Variable::integer("failure", "0 none, 1 error, 2 panic, 3 discard, 4 NaN output").input(0).range(0.0, 4.0),
-        Output => Variable::real("y", "output").output(),
+        Output => Variable::real("y", "output").output().depends_on_inputs(NO_INPUT),
         Label => Variable::string("label", "a string parameter").parameter("x"),
         Flag => Variable::boolean("flag", "a Boolean input").input(false),
     }
 }
+
+/// y = k x + b follows from the state and the parameters: it depends on no input.
+const NO_INPUT: [TestVar; 0] = [];
+
+/// The longest step the test model takes [s].
+const LARGEST_STEP: f64 = 1000.0;
 
 #[derive(Clone, Default, Serialize, Deserialize)]
 struct Integrator {
@@ -55,6 +61,10 @@ impl FmuModel for Integrator {
             None => 0.0,
         };
         Ok(Integrator { state })
+    }
+
+    fn largest_step(&self, _: &Values) -> Option<f64> {
+        Some(LARGEST_STEP)
     }
 
     fn evaluate(&mut self, _: f64, v: &mut Values, _: &Logger) -> Result<Status, ModelError> {
@@ -359,10 +369,6 @@ fn the_xml_follows_the_table() {
         xml.contains(r#"<Integer min="0" max="4" start="0"/>"#),
         "{xml}"
     );
-    assert!(
-        xml.contains(r#"<Unknown index="5" dependencies="1 4 7"/>"#),
-        "{xml}"
-    );
     assert!(xml.contains(r#"canGetAndSetFMUstate="true""#));
 }
 
@@ -413,4 +419,111 @@ fn the_model_reads_its_resources_through_the_resource_location() {
         abi::free_instance::<Integrator>(c);
     }
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn model_structure_lists_the_declared_dependencies() {
+    let xml = &description().xml;
+    let section = |name: &str| {
+        let start = xml.find(&format!("<{name}>")).unwrap();
+        let end = xml.find(&format!("</{name}>")).unwrap();
+        xml[start..end].to_string()
+    };
+    // y (index 5) depends on no input between steps, and at initialization on the
+    // parameters k, b and label (indices 2, 3 and 6), never on the inputs u and failure.
+    assert!(
+        section("Outputs").contains(r#"<Unknown index="5" dependencies=""/>"#),
+        "{xml}"
+    );
+    assert!(
+        section("InitialUnknowns").contains(r#"<Unknown index="5" dependencies="2 3 6"/>"#),
+        "{xml}"
+    );
+}
+
+#[test]
+fn dependencies_on_what_is_not_a_known_are_refused() {
+    let mut info = Integrator::info();
+    info.variables[vr(TestVar::Output) as usize] = Variable::real("y", "output")
+        .output()
+        .depends_on([TestVar::Output]);
+    let message = info.check().unwrap_err();
+    assert!(
+        message.contains("y depends on value reference 4"),
+        "{message}"
+    );
+    let mut info = Integrator::info();
+    info.variables[vr(TestVar::Output) as usize] = Variable::real("y", "output")
+        .output()
+        .depends_on_inputs([TestVar::Gain]);
+    let message = info.check().unwrap_err();
+    assert!(message.contains("which is not an input"), "{message}");
+}
+
+#[test]
+fn inputs_within_round_off_of_their_range_are_clamped_and_others_refused() {
+    let (mut i, records) = initialized();
+    i.set_debug_logging(true, &["logAll"]);
+    let u = [vr(TestVar::Input)];
+    let set = |i: &mut Instance<Integrator>, x: f64| {
+        i.set("fmi2SetReal", VariableType::Real, &u, vec![Scalar::Real(x)])
+    };
+    let read = |i: &mut Instance<Integrator>| {
+        let mut x = [0.0];
+        let status = i.get("fmi2GetReal", VariableType::Real, &u, &mut x, |s| match s {
+            Scalar::Real(x) => *x,
+            _ => f64::NAN,
+        });
+        assert_eq!(status, Status::Ok);
+        x[0]
+    };
+    // u is in [-10, 10]: round-off is 1e-6 of the width 20.
+    for (x, bound) in [
+        (10.0 + 1.0e-5, 10.0),
+        (10.0 + 2.0e-5, 10.0),
+        (-10.0 - 1.9e-5, -10.0),
+        (f64::from(10.0f32 + 1.0e-6), 10.0),
+    ] {
+        assert_eq!(set(&mut i, x), Status::Ok, "{x} is round-off");
+        assert_eq!(read(&mut i), bound, "{x} is clamped to {bound}");
+        let message = last(&records);
+        assert!(
+            message.contains("u = ") && message.contains("by round-off only"),
+            "{message}"
+        );
+    }
+    assert_eq!(set(&mut i, 0.5), Status::Ok);
+    for x in [
+        10.0 + 3.0e-5,
+        -10.1,
+        1e300,
+        f64::NAN,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    ] {
+        assert_eq!(set(&mut i, x), Status::Error, "{x} is refused");
+        assert!(
+            last(&records).contains("outside its valid range [-10, 10]"),
+            "{}",
+            last(&records)
+        );
+        assert_eq!(read(&mut i), 0.5, "a refused value changes nothing");
+    }
+}
+
+#[test]
+fn a_step_longer_than_the_largest_is_refused_and_the_instance_stays_usable() {
+    let (mut i, records) = initialized();
+    for step in [1.0e4, 1.0e100, 1.79e308, f64::MAX] {
+        assert_eq!(i.do_step(0.0, step), Status::Error, "{step}");
+        let message = last(&records);
+        assert!(
+            message.contains("the largest step") && message.contains("1000 s"),
+            "{message}"
+        );
+        assert_eq!(i.state(), State::StepComplete);
+        assert_eq!(i.time(), 0.0);
+    }
+    assert_eq!(i.do_step(0.0, LARGEST_STEP), Status::Ok);
+    assert_eq!(i.time(), LARGEST_STEP);
 }

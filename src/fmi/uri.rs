@@ -29,7 +29,21 @@ pub fn file_uri_to_path(uri: &str) -> Result<PathBuf, String> {
         return Err(format!("'{uri}' has no path"));
     }
     let decoded = percent_decode(&format!("/{rest}"))?;
-    Ok(PathBuf::from(decoded))
+    Ok(PathBuf::from(local_path(decoded)))
+}
+
+/// On Windows a URI path `/C:/dir` names the drive path `C:/dir` (RFC 8089 appendix E.2).
+fn local_path(decoded: String) -> String {
+    let bytes = decoded.as_bytes();
+    let drive = bytes.len() >= 3
+        && bytes[1].is_ascii_alphabetic()
+        && bytes[2] == b':'
+        && bytes.get(3).is_none_or(|&b| b == b'/' || b == b'\\');
+    if cfg!(windows) && drive {
+        decoded[1..].to_string()
+    } else {
+        decoded
+    }
 }
 
 fn percent_decode(text: &str) -> Result<String, String> {

@@ -65,6 +65,23 @@ impl Scalar {
     }
 }
 
+/// How far beyond a bound, relative to the range's width, a Real value still counts as the
+/// bound (see [`Variable::clamp_round_off`]).
+pub const ROUND_OFF: f64 = 1e-6;
+
+/// Which knowns an output or calculated parameter depends on (FMI 2.0 section 2.2.8,
+/// ModelStructure): what an importer reads to find algebraic loops between FMUs.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Dependencies {
+    /// Every input and, at initialization, every parameter: the safe default.
+    All,
+    /// The listed inputs and, at initialization, every parameter (for values that follow from
+    /// the model's states and parameters, where listing parameters one by one gains nothing).
+    Inputs(Vec<u32>),
+    /// Exactly the listed inputs and parameters, by value reference.
+    Only(Vec<u32>),
+}
+
 /// One row of the variable table. Built with the constructors and builder methods below,
 /// e.g. `Variable::real("flight.Mach", "Flight Mach number").input(0.3).range(0.0, 5.0)`.
 #[derive(Clone, Debug)]
@@ -81,6 +98,8 @@ pub struct Variable {
     /// Unit name; it must be declared in the model's unit list.
     pub unit: Option<&'static str>,
     pub display_unit: Option<&'static str>,
+    /// Dependencies of an output or calculated parameter; unused for other causalities.
+    pub dependencies: Dependencies,
 }
 
 impl Variable {
@@ -99,6 +118,7 @@ impl Variable {
             max: None,
             unit: None,
             display_unit: None,
+            dependencies: Dependencies::All,
         }
     }
 
@@ -175,6 +195,19 @@ impl Variable {
         self
     }
 
+    /// Depends directly on exactly these inputs and parameters (none when empty).
+    pub fn depends_on<V: VariableId>(mut self, knowns: impl IntoIterator<Item = V>) -> Self {
+        self.dependencies = Dependencies::Only(references(knowns));
+        self
+    }
+
+    /// Depends directly on these inputs only (none when empty), and at initialization also on
+    /// the parameters.
+    pub fn depends_on_inputs<V: VariableId>(mut self, inputs: impl IntoIterator<Item = V>) -> Self {
+        self.dependencies = Dependencies::Inputs(references(inputs));
+        self
+    }
+
     pub fn variable_type(&self) -> VariableType {
         self.start.variable_type()
     }
@@ -200,6 +233,27 @@ impl Variable {
         x.is_finite() && self.min.is_none_or(|m| x >= m) && self.max.is_none_or(|m| x <= m)
     }
 
+    /// For a Real value outside [min, max] by no more than round-off (a loop solver's
+    /// perturbation, a single-precision master): the nearest bound. Round-off is
+    /// [`ROUND_OFF`] of the range's width, or of the bound's magnitude (at least 1) when the
+    /// range is open on one side. None for every other value, NaN and infinities included.
+    pub fn clamp_round_off(&self, x: f64) -> Option<f64> {
+        if self.variable_type() != VariableType::Real || !x.is_finite() {
+            return None;
+        }
+        let slack = ROUND_OFF
+            * match (self.min, self.max) {
+                (Some(lo), Some(hi)) => hi - lo,
+                (Some(bound), None) | (None, Some(bound)) => bound.abs().max(1.0),
+                (None, None) => return None,
+            };
+        match (self.min, self.max) {
+            (Some(lo), _) if x < lo && x >= lo - slack => Some(lo),
+            (_, Some(hi)) if x > hi && x <= hi + slack => Some(hi),
+            _ => None,
+        }
+    }
+
     fn numeric_start(&self) -> Option<f64> {
         match self.start {
             Scalar::Real(x) => Some(x),
@@ -213,6 +267,17 @@ impl Variable {
         let bound = |b: Option<f64>, inf: &str| b.map_or(inf.to_string(), number_text);
         format!("[{}, {}]", bound(self.min, "-inf"), bound(self.max, "+inf"))
     }
+}
+
+fn sorted(references: impl Iterator<Item = u32>) -> Vec<u32> {
+    let mut list: Vec<u32> = references.collect();
+    list.sort_unstable();
+    list.dedup();
+    list
+}
+
+fn references<V: VariableId>(ids: impl IntoIterator<Item = V>) -> Vec<u32> {
+    ids.into_iter().map(VariableId::value_reference).collect()
 }
 
 impl From<f64> for Scalar {
@@ -397,8 +462,71 @@ impl ModelInfo {
             if v.variable_type() != VariableType::Real && v.variability == Variability::Continuous {
                 return Err(format!("{} is not Real and cannot be continuous", v.name));
             }
+            self.check_dependencies(v)?;
         }
         Ok(())
+    }
+
+    fn check_dependencies(&self, v: &Variable) -> Result<(), String> {
+        let (listed, inputs_only) = match &v.dependencies {
+            Dependencies::All => return Ok(()),
+            Dependencies::Inputs(list) => (list, true),
+            Dependencies::Only(list) => (list, false),
+        };
+        if !matches!(
+            v.causality,
+            Causality::Output | Causality::CalculatedParameter
+        ) {
+            return Err(format!(
+                "{} declares dependencies but is not an output or calculated parameter",
+                v.name
+            ));
+        }
+        for &vr in listed {
+            let known = self.variable(vr).filter(|k| {
+                k.causality == Causality::Input
+                    || (!inputs_only && k.initial() == Some(Initial::Exact))
+            });
+            if known.is_none() {
+                return Err(format!(
+                    "{} depends on value reference {vr}, which is not an input{}",
+                    v.name,
+                    if inputs_only { "" } else { " or parameter" }
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// The value references of the knowns that satisfy `keep`.
+    fn knowns(&self, keep: impl Fn(&Variable) -> bool) -> Vec<u32> {
+        (0..self.variables.len() as u32)
+            .filter(|&vr| keep(&self.variables[vr as usize]))
+            .collect()
+    }
+
+    /// The inputs an output depends on directly between communication points.
+    pub fn output_dependencies(&self, v: &Variable) -> Vec<u32> {
+        let is_input = |vr: &u32| self.variables[*vr as usize].causality == Causality::Input;
+        match &v.dependencies {
+            Dependencies::All => self.knowns(|k| k.causality == Causality::Input),
+            Dependencies::Inputs(list) | Dependencies::Only(list) => {
+                sorted(list.iter().copied().filter(is_input))
+            }
+        }
+    }
+
+    /// The inputs and parameters an initial unknown depends on at initialization.
+    pub fn initial_dependencies(&self, v: &Variable) -> Vec<u32> {
+        let parameter =
+            |k: &Variable| k.causality != Causality::Input && k.initial() == Some(Initial::Exact);
+        match &v.dependencies {
+            Dependencies::All => self.knowns(|k| k.causality == Causality::Input || parameter(k)),
+            Dependencies::Inputs(list) => {
+                sorted(list.iter().copied().chain(self.knowns(parameter)))
+            }
+            Dependencies::Only(list) => sorted(list.iter().copied()),
+        }
     }
 }
 

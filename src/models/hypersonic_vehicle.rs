@@ -81,6 +81,14 @@ fn at_least(variable: Variable, min: f64) -> Variable {
     }
 }
 
+/// The outputs that follow from the integrated states and the parameters alone depend on no
+/// input: the engine's thrust and fuel flow act on the states only through the integration.
+const NO_INPUT: [Var; 0] = [];
+
+/// The most Runge-Kutta sub-steps one communication step may take (named in
+/// `solver.maxStep`'s description): it bounds the time fmi2DoStep takes.
+pub const MAX_SUB_STEPS: u32 = 10_000;
+
 crate::variable_table! {
     /// The HypersonicVehicle variables; the value reference is the position.
     pub enum Var {
@@ -103,26 +111,26 @@ crate::variable_table! {
         GuidanceAlphaMin => Variable::real("guidance.alphaMin", "Smallest angle of attack the guidance commands").parameter(0.0).range(0.0, 15.0 * DEGREE).unit("rad").display_unit("deg"),
         GuidanceAlphaMax => Variable::real("guidance.alphaMax", "Largest angle of attack the guidance commands").parameter(12.0 * DEGREE).range(0.0, 15.0 * DEGREE).unit("rad").display_unit("deg"),
         GuidanceAlphaRateMax => Variable::real("guidance.alphaRateMax", "Largest rate of change of the angle of attack").parameter(3.0 * DEGREE).range(0.1 * DEGREE, 20.0 * DEGREE).unit("rad/s").display_unit("deg/s"),
-        SolverMaxStep => Variable::real("solver.maxStep", "Longest Runge-Kutta sub-step inside a communication step").parameter(0.01).range(1.0e-4, 0.1).unit("s"),
-        FlightMach => at_least(Variable::real("flight.Mach", "Flight Mach number").output().unit("1"), 0.0),
-        FlightAltitude => Variable::real("flight.altitude", "Geometric flight altitude above sea level").output().range(0.0, GEOMETRIC_ALTITUDE_MAX).unit("m").display_unit("ft"),
-        FlightDeltaIsa => Variable::real("flight.deltaISA", "Ambient temperature offset from the standard day (the parameter, for the engine)").output().range(-50.0, 50.0).unit("K"),
-        ControlThrottle => Variable::real("control.throttle", "Throttle demand to the engines").output().range(0.0, 1.0).unit("1"),
-        FlightVelocity => at_least(Variable::real("flight.velocity", "Flight speed relative to the air").output().unit("m/s"), 0.0),
-        FlightPathAngle => Variable::real("flight.flightPathAngle", "Flight-path angle (velocity above the local horizontal)").output().range(-PI, PI).unit("rad").display_unit("deg"),
-        FlightAngleOfAttack => Variable::real("flight.angleOfAttack", "Angle of attack").output().range(0.0, 15.0 * DEGREE).unit("rad").display_unit("deg"),
-        FlightDynamicPressure => at_least(Variable::real("flight.dynamicPressure", "Dynamic pressure").output().unit("Pa").display_unit("kPa"), 0.0),
-        FlightDownrange => Variable::real("flight.downrange", "Distance flown over the ground (sea-level arc)").output().unit("m").display_unit("km"),
-        AeroLift => Variable::real("aero.lift", "Aerodynamic lift").output().unit("N").display_unit("kN"),
-        AeroDrag => at_least(Variable::real("aero.drag", "Aerodynamic drag").output().unit("N").display_unit("kN"), 0.0),
-        AeroLiftCoefficient => Variable::real("aero.CL", "Lift coefficient").output().range(-0.2, 0.4).unit("1"),
-        AeroDragCoefficient => Variable::real("aero.CD", "Drag coefficient (before aero.dragFactor)").output().range(0.0, 0.25).unit("1"),
-        PropulsionThrust => Variable::real("propulsion.thrust", "Installed thrust of all engines (zero once the fuel is gone)").output().range(-4.0e6, 1.6e7).unit("N").display_unit("kN"),
-        VehicleMass => Variable::real("vehicle.mass", "Vehicle mass").output().range(0.0, 1.0e6).unit("kg").display_unit("lbm"),
-        VehicleFuelBurned => Variable::real("vehicle.fuelBurned", "Fuel burned since the start").output().range(0.0, 1.0e6).unit("kg").display_unit("lbm"),
-        VehicleFuelRemaining => Variable::real("vehicle.fuelRemaining", "Fuel left in the tanks").output().range(0.0, 1.0e6).unit("kg").display_unit("lbm"),
-        GuidanceAltitudeCommand => Variable::real("guidance.altitudeCommand", "Reference altitude of the guidance (constant-q altitude or climb-out floor)").output().range(GEOMETRIC_ALTITUDE_MIN, GEOMETRIC_ALTITUDE_MAX).unit("m").display_unit("ft"),
-        GuidancePhase => Variable::integer("guidance.phase", "0 take-off roll, 1 climb-out, 2 constant-q climb at full throttle, 3 speed hold, 4 coasting without fuel").output().range(0.0, 4.0),
+        SolverMaxStep => Variable::real("solver.maxStep", "Longest Runge-Kutta sub-step inside a communication step; a communication step holds at most 10000 of them (fmi2DoStep refuses a longer step with fmi2Error)").parameter(0.01).range(1.0e-4, 0.1).unit("s"),
+        FlightMach => at_least(Variable::real("flight.Mach", "Flight Mach number").output().unit("1"), 0.0).depends_on_inputs(NO_INPUT),
+        FlightAltitude => Variable::real("flight.altitude", "Geometric flight altitude above sea level").output().range(0.0, GEOMETRIC_ALTITUDE_MAX).unit("m").display_unit("ft").depends_on_inputs(NO_INPUT),
+        FlightDeltaIsa => Variable::real("flight.deltaISA", "Ambient temperature offset from the standard day (the parameter, for the engine)").output().range(-50.0, 50.0).unit("K").depends_on([Var::DeltaIsa]),
+        ControlThrottle => Variable::real("control.throttle", "Throttle demand to the engines").output().range(0.0, 1.0).unit("1").depends_on_inputs(NO_INPUT),
+        FlightVelocity => at_least(Variable::real("flight.velocity", "Flight speed relative to the air").output().unit("m/s"), 0.0).depends_on_inputs(NO_INPUT),
+        FlightPathAngle => Variable::real("flight.flightPathAngle", "Flight-path angle (velocity above the local horizontal)").output().range(-PI, PI).unit("rad").display_unit("deg").depends_on_inputs(NO_INPUT),
+        FlightAngleOfAttack => Variable::real("flight.angleOfAttack", "Angle of attack").output().range(0.0, 15.0 * DEGREE).unit("rad").display_unit("deg").depends_on_inputs(NO_INPUT),
+        FlightDynamicPressure => at_least(Variable::real("flight.dynamicPressure", "Dynamic pressure").output().unit("Pa").display_unit("kPa"), 0.0).depends_on_inputs(NO_INPUT),
+        FlightDownrange => Variable::real("flight.downrange", "Distance flown over the ground (sea-level arc)").output().unit("m").display_unit("km").depends_on_inputs(NO_INPUT),
+        AeroLift => Variable::real("aero.lift", "Aerodynamic lift").output().unit("N").display_unit("kN").depends_on_inputs(NO_INPUT),
+        AeroDrag => at_least(Variable::real("aero.drag", "Aerodynamic drag").output().unit("N").display_unit("kN"), 0.0).depends_on_inputs(NO_INPUT),
+        AeroLiftCoefficient => Variable::real("aero.CL", "Lift coefficient").output().range(-0.2, 0.4).unit("1").depends_on_inputs(NO_INPUT),
+        AeroDragCoefficient => Variable::real("aero.CD", "Drag coefficient (before aero.dragFactor)").output().range(0.0, 0.25).unit("1").depends_on_inputs(NO_INPUT),
+        PropulsionThrust => Variable::real("propulsion.thrust", "Installed thrust of all engines (zero once the fuel is gone)").output().range(-4.0e6, 1.6e7).unit("N").display_unit("kN").depends_on_inputs([Var::EngineThrust]),
+        VehicleMass => Variable::real("vehicle.mass", "Vehicle mass").output().range(0.0, 1.0e6).unit("kg").display_unit("lbm").depends_on_inputs(NO_INPUT),
+        VehicleFuelBurned => Variable::real("vehicle.fuelBurned", "Fuel burned since the start").output().range(0.0, 1.0e6).unit("kg").display_unit("lbm").depends_on_inputs(NO_INPUT),
+        VehicleFuelRemaining => Variable::real("vehicle.fuelRemaining", "Fuel left in the tanks").output().range(0.0, 1.0e6).unit("kg").display_unit("lbm").depends_on_inputs(NO_INPUT),
+        GuidanceAltitudeCommand => Variable::real("guidance.altitudeCommand", "Reference altitude of the guidance (constant-q altitude or climb-out floor)").output().range(GEOMETRIC_ALTITUDE_MIN, GEOMETRIC_ALTITUDE_MAX).unit("m").display_unit("ft").depends_on_inputs(NO_INPUT),
+        GuidancePhase => Variable::integer("guidance.phase", "0 take-off roll, 1 climb-out, 2 constant-q climb at full throttle, 3 speed hold, 4 coasting without fuel").output().range(0.0, 4.0).depends_on_inputs(NO_INPUT),
     }
 }
 
@@ -929,6 +937,10 @@ impl FmuModel for HypersonicVehicle {
             return Ok(Status::Warning);
         }
         Ok(Status::Ok)
+    }
+
+    fn largest_step(&self, values: &Values) -> Option<f64> {
+        Some(f64::from(MAX_SUB_STEPS) * values.real(Var::SolverMaxStep))
     }
 
     fn do_step(

@@ -29,13 +29,13 @@ crate::variable_table! {
         FlightMach => Variable::real("flight.Mach", "Flight Mach number").input(0.0).range(0.0, 5.0).unit("1"),
         FlightAltitude => Variable::real("flight.altitude", "Geometric flight altitude above sea level").input(0.0).range(0.0, 30_000.0).unit("m").display_unit("ft"),
         FlightDeltaIsa => Variable::real("flight.deltaISA", "Ambient temperature offset from the standard day (the range keeps the coldest stratosphere above the gas model's 180 K)").input(0.0).range(-35.0, 35.0).unit("K"),
-        AmbientT => Variable::real("ambient.T", "Ambient static temperature (station 0)").output().unit("K").display_unit("degC"),
-        AmbientP => Variable::real("ambient.p", "Ambient static pressure (station 0)").output().unit("Pa").display_unit("kPa"),
-        AmbientRho => Variable::real("ambient.rho", "Ambient density (station 0)").output().unit("kg/m3"),
-        AmbientA => Variable::real("ambient.a", "Ambient speed of sound (station 0)").output().unit("m/s"),
-        FreestreamV => Variable::real("freestream.V", "Flight speed (station 0)").output().unit("m/s"),
-        FreestreamTt => Variable::real("freestream.Tt", "Free-stream total temperature, thermally perfect air (station 0)").output().unit("K"),
-        FreestreamPt => Variable::real("freestream.Pt", "Free-stream total pressure, thermally perfect air (station 0)").output().unit("Pa").display_unit("kPa"),
+        AmbientT => Variable::real("ambient.T", "Ambient static temperature (station 0)").output().unit("K").display_unit("degC").depends_on([Var::FlightAltitude, Var::FlightDeltaIsa]),
+        AmbientP => Variable::real("ambient.p", "Ambient static pressure (station 0)").output().unit("Pa").display_unit("kPa").depends_on([Var::FlightAltitude, Var::FlightDeltaIsa]),
+        AmbientRho => Variable::real("ambient.rho", "Ambient density (station 0)").output().unit("kg/m3").depends_on([Var::FlightAltitude, Var::FlightDeltaIsa]),
+        AmbientA => Variable::real("ambient.a", "Ambient speed of sound (station 0)").output().unit("m/s").depends_on([Var::FlightAltitude, Var::FlightDeltaIsa]),
+        FreestreamV => Variable::real("freestream.V", "Flight speed (station 0)").output().unit("m/s").depends_on([Var::FlightMach, Var::FlightAltitude, Var::FlightDeltaIsa]),
+        FreestreamTt => Variable::real("freestream.Tt", "Free-stream total temperature, thermally perfect air (station 0)").output().unit("K").depends_on([Var::FlightMach, Var::FlightAltitude, Var::FlightDeltaIsa]),
+        FreestreamPt => Variable::real("freestream.Pt", "Free-stream total pressure, thermally perfect air (station 0)").output().unit("Pa").display_unit("kPa").depends_on([Var::FlightMach, Var::FlightAltitude, Var::FlightDeltaIsa]),
         ControlThrottle => Variable::real("control.throttle", "Power demand: turbofan idle (0) to maximum dry (1); ramjet lean to rich limit in ramjet mode").input(1.0).range(0.0, 1.0).unit("1"),
         ControlAfterburner => Variable::real("control.afterburner", "Afterburner demand: off (0), lowest (just above 0) to highest reheat temperature (1)").input(0.0).range(0.0, 1.0).unit("1"),
         ControlMode => Variable::integer("control.mode", "Mode command: 0 automatic (transition at transition.Mach), 1 turbofan only, 2 ramjet only").input(0).range(0.0, 2.0),
@@ -49,7 +49,7 @@ crate::variable_table! {
         EngineCount => Variable::integer("engine.count", "Number of identical engines the outputs are for").parameter(1).range(1.0, 16.0),
         EngineScale => Variable::real("engine.scale", "Size of one engine relative to the engine definition (airflow and thrust scale with it)").parameter(1.0).range(0.1, 20.0).unit("1"),
         EngineDefinition => Variable::string("engine.definition", "Turbofan definition file in the FMU's resources/engines/").parameter(crate::tbcc::plant::DEFAULT_DEFINITION_FILE),
-        SolverSubStep => Variable::real("solver.subStep", "Longest internal sub-step of the engine dynamics").parameter(0.02).range(1.0e-4, 0.1).unit("s"),
+        SolverSubStep => Variable::real("solver.subStep", "Longest internal sub-step of the engine dynamics; a communication step holds at most 1000 of them (fmi2DoStep refuses a longer step with fmi2Error)").parameter(0.02).range(1.0e-4, 0.1).unit("s"),
         ThrustInstalled => Variable::real("thrust.installed", "Installed thrust: net thrust minus the installation drags (negative when they exceed it)").output().unit("N").display_unit("kN"),
         ThrustNet => Variable::real("thrust.net", "Net thrust: gross thrust minus the ram drag of the engines' air").output().unit("N").display_unit("kN"),
         ThrustGross => Variable::real("thrust.gross", "Gross thrust of the shared nozzle").output().unit("N").display_unit("kN"),
@@ -86,6 +86,10 @@ crate::variable_table! {
         LimitsOverTemperature => Variable::boolean("limits.overTemperature", "The running turbofan's fan-face temperature is above limits.Tt2Max or its Tt4 above the definition's limit").output(),
     }
 }
+
+/// The most sub-steps one communication step may take (named in `solver.subStep`'s
+/// description): it bounds the time fmi2DoStep takes.
+pub const MAX_SUB_STEPS: u32 = 1000;
 
 /// The engine model's state between communication points.
 #[derive(Clone, Default, Serialize, Deserialize)]
@@ -367,6 +371,10 @@ impl FmuModel for TbccEngine {
             return Ok(Status::Ok);
         }
         self.advance(values, log, 0.0)
+    }
+
+    fn largest_step(&self, values: &Values) -> Option<f64> {
+        Some(f64::from(MAX_SUB_STEPS) * values.real(Var::SolverSubStep))
     }
 
     fn do_step(

@@ -30,16 +30,16 @@ MODE_RAMJET = 2
 
 # What the comparisons read: the main signals of the mission.
 COMPARED = [
-    "vehicle.flight.Mach",
-    "vehicle.flight.altitude",
-    "vehicle.flight.velocity",
-    "vehicle.vehicle.mass",
-    "vehicle.vehicle.fuelBurned",
-    "vehicle.control.throttle",
-    "engine.thrust.installed",
-    "engine.fuel.massFlow",
-    "engine.transition.fraction",
-    "engine.mode.current",
+    "HypersonicVehicle.flight.Mach",
+    "HypersonicVehicle.flight.altitude",
+    "HypersonicVehicle.flight.velocity",
+    "HypersonicVehicle.vehicle.mass",
+    "HypersonicVehicle.vehicle.fuelBurned",
+    "HypersonicVehicle.control.throttle",
+    "TbccEngine.thrust.installed",
+    "TbccEngine.fuel.massFlow",
+    "TbccEngine.transition.fraction",
+    "TbccEngine.mode.current",
 ]
 
 
@@ -114,9 +114,9 @@ def summary_of(series):
     """The summary figures of fmu/src/mission/report.rs, from full-rate series (dict of
     arrays with 'time')."""
     t = series["time"]
-    mach = series["vehicle.flight.Mach"]
-    mode = series["engine.mode.current"]
-    thrust = series["engine.thrust.installed"]
+    mach = series["HypersonicVehicle.flight.Mach"]
+    mode = series["TbccEngine.mode.current"]
+    thrust = series["TbccEngine.thrust.installed"]
     out = {"time_to_mach4": None, "transition_start_mach": None, "transition_end_mach": None,
            "thrust_deviation": None}
     above = np.nonzero(mach >= 4.0)[0]
@@ -134,7 +134,7 @@ def summary_of(series):
         out["transition_end_mach"] = mach[last] if len(ends) else None
         out["thrust_at_transition"] = thrust[s]
         out["thrust_deviation"] = float(np.max(np.abs(thrust[s:last + 1] / thrust[s] - 1.0)))
-    out["fuel_burned"] = series["vehicle.vehicle.fuelBurned"][-1]
+    out["fuel_burned"] = series["HypersonicVehicle.vehicle.fuelBurned"][-1]
     out["final_mach"] = mach[-1]
     return out
 

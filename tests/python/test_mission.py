@@ -95,18 +95,18 @@ def test_the_ssd_is_valid_ssp_1_0_and_connects_vehicle_and_engine(ssp_path, syst
     # fmpy validates SystemStructure.ssd against the SSP 1.0 XML schemas it ships.
     ssd = read_ssd(str(ssp_path), validate=True)
     assert ssd.version == "1.0"
-    assert {c.name for c in ssd.system.elements} == {"vehicle", "engine"}
+    assert {c.name for c in ssd.system.elements} == {"HypersonicVehicle", "TbccEngine"}
     assert set(system.connections) == {
-        (("vehicle", "flight.Mach"), ("engine", "flight.Mach")),
-        (("vehicle", "flight.altitude"), ("engine", "flight.altitude")),
-        (("vehicle", "flight.deltaISA"), ("engine", "flight.deltaISA")),
-        (("vehicle", "control.throttle"), ("engine", "control.throttle")),
-        (("engine", "thrust.installed"), ("vehicle", "engine.thrust")),
-        (("engine", "fuel.massFlow"), ("vehicle", "engine.fuelFlow")),
+        (("HypersonicVehicle", "flight.Mach"), ("TbccEngine", "flight.Mach")),
+        (("HypersonicVehicle", "flight.altitude"), ("TbccEngine", "flight.altitude")),
+        (("HypersonicVehicle", "flight.deltaISA"), ("TbccEngine", "flight.deltaISA")),
+        (("HypersonicVehicle", "control.throttle"), ("TbccEngine", "control.throttle")),
+        (("TbccEngine", "thrust.installed"), ("HypersonicVehicle", "engine.thrust")),
+        (("TbccEngine", "fuel.massFlow"), ("HypersonicVehicle", "engine.fuelFlow")),
     }
     assert system.step_size == 0.01
-    assert system.parameter("engine", "engine.count") == 1
-    assert system.parameter("engine", "control.mode") == 0
+    assert system.parameter("TbccEngine", "engine.count") == 1
+    assert system.parameter("TbccEngine", "control.mode") == 0
 
 
 # ---------------------------------------------------------------------------- agreement
@@ -149,11 +149,11 @@ def test_summary_figures_are_those_of_the_main_job(main_job, cosim, fmpy_run):
 
 def test_fuel_burned_is_the_integral_of_fuel_flow_and_the_mass_loss(system, fmpy_run,
                                                                    main_job):
-    count = system.parameter("vehicle", "engine.count")
+    count = system.parameter("HypersonicVehicle", "engine.count")
     h = system.step_size
-    burned = fmpy_run["vehicle.vehicle.fuelBurned"]
-    mass = fmpy_run["vehicle.vehicle.mass"]
-    flow = fmpy_run["engine.fuel.massFlow"]
+    burned = fmpy_run["HypersonicVehicle.vehicle.fuelBurned"]
+    mass = fmpy_run["HypersonicVehicle.vehicle.mass"]
+    flow = fmpy_run["TbccEngine.fuel.massFlow"]
     assert burned[-1] > 0
     # The vehicle holds each step's input over the step: the integral is exactly this sum.
     integral = np.cumsum(count * flow[:-1] * h)
@@ -163,16 +163,16 @@ def test_fuel_burned_is_the_integral_of_fuel_flow_and_the_mass_loss(system, fmpy
     # fuel flow tenfold, so a tolerance of 0.5 % of the fuel burned.
     columns, _, _ = main_job
     t = columns["time"]
-    f = count * columns["engine.fuel.massFlow"]
+    f = count * columns["TbccEngine.fuel.massFlow"]
     csv_integral = np.sum(0.5 * (f[1:] + f[:-1]) * np.diff(t))
-    assert csv_integral == pytest.approx(columns["vehicle.vehicle.fuelBurned"][-1], rel=5e-3)
-    assert columns["vehicle.vehicle.mass"][0] - columns["vehicle.vehicle.mass"][-1] == (
-        pytest.approx(columns["vehicle.vehicle.fuelBurned"][-1], rel=1e-12))
+    assert csv_integral == pytest.approx(columns["HypersonicVehicle.vehicle.fuelBurned"][-1], rel=5e-3)
+    assert columns["HypersonicVehicle.vehicle.mass"][0] - columns["HypersonicVehicle.vehicle.mass"][-1] == (
+        pytest.approx(columns["HypersonicVehicle.vehicle.fuelBurned"][-1], rel=1e-12))
 
 
 def test_mode_transition_starts_near_the_transition_mach(system, main_job):
     _, summary, _ = main_job
-    transition_mach = system.parameter("engine", "transition.Mach")
+    transition_mach = system.parameter("TbccEngine", "transition.Mach")
     assert summary["transition_start_mach"] is not None, "no mode transition in the mission"
     assert abs(summary["transition_start_mach"] - transition_mach) <= 0.1, summary
     assert summary["transition_end_mach"] is not None, "the transition never ends"
@@ -187,16 +187,16 @@ def test_installed_thrust_stays_within_ten_percent_through_the_transition(main_j
 
 def test_the_vehicle_reaches_the_target_mach_number_on_the_climb_path(system, main_job):
     columns, summary, _ = main_job
-    target = system.parameter("vehicle", "guidance.targetMach")
+    target = system.parameter("HypersonicVehicle", "guidance.targetMach")
     assert summary["time_to_mach4"] is not None
     assert summary["final_time"] < system.stop_time, "the target Mach number is not reached"
     assert target <= summary["final_mach"] < target + 0.01
     # On the constant-q path from Mach 1.5 on (below it the climb-out and the transonic
     # climb are still joining it): within 5 % of guidance.dynamicPressure.
-    q = columns["vehicle.flight.dynamicPressure"]
-    on_path = columns["vehicle.flight.Mach"] >= 1.5
-    wanted = system.parameter("vehicle", "guidance.dynamicPressure")
+    q = columns["HypersonicVehicle.flight.dynamicPressure"]
+    on_path = columns["HypersonicVehicle.flight.Mach"] >= 1.5
+    wanted = system.parameter("HypersonicVehicle", "guidance.dynamicPressure")
     assert np.all(np.abs(q[on_path] / wanted - 1.0) < 0.05), (q[on_path].min(),
                                                               q[on_path].max())
-    assert columns["vehicle.flight.Mach"][0] == pytest.approx(
-        system.parameter("vehicle", "initial.Mach"), abs=1e-6)
+    assert columns["HypersonicVehicle.flight.Mach"][0] == pytest.approx(
+        system.parameter("HypersonicVehicle", "initial.Mach"), abs=1e-6)

@@ -359,10 +359,10 @@ pub fn run_default(root: &Path, target: &Path, plots: bool) -> Result<report::Su
         let value = |name: &str| record.index(name).map(|i| row[i]).unwrap_or(f64::NAN);
         println!(
             "  t = {t:6.1} s  Mach {:5.2}  h {:6.0} m  mode {}  thrust {:7.1} kN/engine",
-            value("vehicle.flight.Mach"),
-            value("vehicle.flight.altitude"),
-            value("engine.mode.current"),
-            value("engine.thrust.installed") / 1000.0
+            value("HypersonicVehicle.flight.Mach"),
+            value("HypersonicVehicle.flight.altitude"),
+            value("TbccEngine.mode.current"),
+            value("TbccEngine.thrust.installed") / 1000.0
         );
     })?;
     let record = &run.record;

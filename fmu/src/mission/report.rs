@@ -7,51 +7,51 @@ use std::path::Path;
 
 /// The signals the mission records (`component.variable` of the SSP components).
 pub const SIGNALS: [&str; 34] = [
-    "vehicle.flight.Mach",
-    "vehicle.flight.altitude",
-    "vehicle.flight.velocity",
-    "vehicle.flight.dynamicPressure",
-    "vehicle.flight.flightPathAngle",
-    "vehicle.flight.angleOfAttack",
-    "vehicle.control.throttle",
-    "vehicle.aero.drag",
-    "vehicle.propulsion.thrust",
-    "vehicle.vehicle.mass",
-    "vehicle.vehicle.fuelBurned",
-    "vehicle.guidance.phase",
-    "engine.thrust.installed",
-    "engine.thrust.net",
-    "engine.thrust.gross",
-    "engine.drag.spillage",
-    "engine.drag.bleed",
-    "engine.drag.bypass",
-    "engine.drag.base",
-    "engine.drag.total",
-    "engine.fuel.massFlow",
-    "engine.fuel.turbofan",
-    "engine.fuel.ramjet",
-    "engine.airflow.captured",
-    "engine.airflow.turbofan",
-    "engine.airflow.ramjet",
-    "engine.performance.ispInstalled",
-    "engine.inlet.recovery",
-    "engine.inlet.Tt2",
-    "engine.inlet.unstarted",
-    "engine.turbofan.N1",
-    "engine.mode.current",
-    "engine.transition.fraction",
-    "engine.limits.overTemperature",
+    "HypersonicVehicle.flight.Mach",
+    "HypersonicVehicle.flight.altitude",
+    "HypersonicVehicle.flight.velocity",
+    "HypersonicVehicle.flight.dynamicPressure",
+    "HypersonicVehicle.flight.flightPathAngle",
+    "HypersonicVehicle.flight.angleOfAttack",
+    "HypersonicVehicle.control.throttle",
+    "HypersonicVehicle.aero.drag",
+    "HypersonicVehicle.propulsion.thrust",
+    "HypersonicVehicle.vehicle.mass",
+    "HypersonicVehicle.vehicle.fuelBurned",
+    "HypersonicVehicle.guidance.phase",
+    "TbccEngine.thrust.installed",
+    "TbccEngine.thrust.net",
+    "TbccEngine.thrust.gross",
+    "TbccEngine.drag.spillage",
+    "TbccEngine.drag.bleed",
+    "TbccEngine.drag.bypass",
+    "TbccEngine.drag.base",
+    "TbccEngine.drag.total",
+    "TbccEngine.fuel.massFlow",
+    "TbccEngine.fuel.turbofan",
+    "TbccEngine.fuel.ramjet",
+    "TbccEngine.airflow.captured",
+    "TbccEngine.airflow.turbofan",
+    "TbccEngine.airflow.ramjet",
+    "TbccEngine.performance.ispInstalled",
+    "TbccEngine.inlet.recovery",
+    "TbccEngine.inlet.Tt2",
+    "TbccEngine.inlet.unstarted",
+    "TbccEngine.turbofan.N1",
+    "TbccEngine.mode.current",
+    "TbccEngine.transition.fraction",
+    "TbccEngine.limits.overTemperature",
 ];
 
 /// The vehicle's Mach number, which ends the mission at `guidance.targetMach`.
-pub const MACH: &str = "vehicle.flight.Mach";
+pub const MACH: &str = "HypersonicVehicle.flight.Mach";
 
 /// The mission ends at the first communication point at or above the vehicle's
 /// `guidance.targetMach`, given in the SSP (or the default experiment's stop time, if
 /// earlier): the speed hold that follows is not part of the climb.
 pub fn target_mach(system: &SystemStructure) -> Result<f64, String> {
     system
-        .component("vehicle")
+        .component("HypersonicVehicle")
         .and_then(|c| c.parameters.iter().find(|p| p.0 == "guidance.targetMach"))
         .and_then(|p| match p.1 {
             Value::Real(x) => Some(x),
@@ -88,11 +88,11 @@ pub struct Summary {
 impl Summary {
     pub fn of(record: &Record) -> Result<Self, String> {
         let t = &record.time;
-        let mach = record.column("vehicle.flight.Mach")?;
-        let mode = record.column("engine.mode.current")?;
-        let thrust = record.column("engine.thrust.installed")?;
-        let altitude = record.column("vehicle.flight.altitude")?;
-        let fuel = record.column("vehicle.vehicle.fuelBurned")?;
+        let mach = record.column("HypersonicVehicle.flight.Mach")?;
+        let mode = record.column("TbccEngine.mode.current")?;
+        let thrust = record.column("TbccEngine.thrust.installed")?;
+        let altitude = record.column("HypersonicVehicle.flight.altitude")?;
+        let fuel = record.column("HypersonicVehicle.vehicle.fuelBurned")?;
         let time_to_mach4 = (1..t.len()).find(|&i| mach[i] >= 4.0).map(|i| {
             let s = (4.0 - mach[i - 1]) / (mach[i] - mach[i - 1]);
             t[i - 1] + s * (t[i] - t[i - 1])

@@ -195,18 +195,18 @@ mod tests {
         assert_eq!(s.name, "TbccMission");
         assert_eq!(s.step_size, 0.01);
         assert!(s.stop_time > 0.0);
-        let vehicle = s.component("vehicle").unwrap();
+        let vehicle = s.component("HypersonicVehicle").unwrap();
         assert_eq!(vehicle.source, "resources/HypersonicVehicle.fmu");
         assert!(vehicle
             .parameters
             .contains(&("guidance.dynamicPressure".into(), Value::Real(50_000.0))));
-        let engine = s.component("engine").unwrap();
+        let engine = s.component("TbccEngine").unwrap();
         assert!(engine
             .parameters
             .contains(&("control.mode".into(), Value::Integer(0))));
         assert!(s.connections.contains(&Connection {
-            from: ("engine".into(), "thrust.installed".into()),
-            to: ("vehicle".into(), "engine.thrust".into()),
+            from: ("TbccEngine".into(), "thrust.installed".into()),
+            to: ("HypersonicVehicle".into(), "engine.thrust".into()),
         }));
         assert_eq!(s.connections.len(), 6);
     }
