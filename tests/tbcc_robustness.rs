@@ -1,7 +1,8 @@
 //! Robustness of the TbccEngine FMU in its declared envelope, through the C API of the
 //! packed FMU: 10^4 random input points and 100 random input histories (steps, ramps,
 //! reversals, step sizes 1e-4 s to 1 s). Every fmi2DoStep returns fmi2OK or fmi2Warning
-//! (a warning with a message), every output is finite, and the instance goes on; inputs
+//! (what the engine could not solve is logged as a warning), every output is finite, and the
+//! instance goes on; inputs
 //! outside the declared ranges are refused at fmi2SetReal/fmi2SetInteger.
 
 mod common;
@@ -50,8 +51,8 @@ impl Engine<'_> {
         assert_eq!(self.instance.set_integer(&[self.mode], &[mode]), OK);
     }
 
-    /// One step; returns whether it warned. Panics on anything but OK or Warning, or on a
-    /// non-finite output.
+    /// One step; returns whether it warned (returned or logged a warning). Panics on
+    /// anything but OK or Warning, or on a non-finite output.
     fn step(&mut self, h: f64, context: &str) -> bool {
         self.instance.clear_messages();
         let status = self.instance.do_step(self.time, h);
@@ -60,11 +61,9 @@ impl Engine<'_> {
             "{context}: fmi2DoStep returned {status}: {}",
             self.instance.last_message()
         );
+        let logged = self.instance.messages().iter().any(|m| m.status == WARNING);
         if status == WARNING {
-            assert!(
-                !self.instance.messages().is_empty(),
-                "{context}: a warning without a message"
-            );
+            assert!(logged, "{context}: a warning without a message");
         }
         self.time += h;
         let vrs: Vec<Vr> = self.reals.iter().map(|(_, vr)| *vr).collect();
@@ -83,7 +82,7 @@ impl Engine<'_> {
         self.instance
             .get_boolean(&self.booleans)
             .expect("fmi2GetBoolean");
-        status == WARNING
+        status == WARNING || logged
     }
 }
 

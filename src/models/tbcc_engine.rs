@@ -192,7 +192,10 @@ impl TbccEngine {
         })
     }
 
-    /// Writes the engine outputs (times the engine count) and reports the step's notes.
+    /// Writes the engine outputs (times the engine count) and reports the step's notes. What
+    /// the engine could not solve in a sub-step (and held or left out, as docs/tbcc.md says)
+    /// is logged with fmi2Warning, but the call returns fmi2OK: the step did what the model
+    /// defines, and OMSimulator 3 ends a whole run on any fmi2Warning from fmi2DoStep.
     fn publish(
         engine: &EngineState,
         notes: StepNotes,
@@ -249,7 +252,7 @@ impl TbccEngine {
         match notes.warning {
             Some(message) => {
                 log.warning(&message);
-                Status::Warning
+                Status::Ok
             }
             None => Status::Ok,
         }

@@ -2,14 +2,14 @@
 omsimulator), each run in a process of its own by oms_run.py:
 
 * the packed mission target/fmu/TbccMission.ssp, as it is, reaches the main job's figures
-  (expected to fail for now: see the mark on the test)
   (time to Mach 4, fuel burned, final Mach number; target/mission/summary.json of
   `cargo run --release -p fmu`) within 1e-3 relative, and OMSimulator logs no error: its
   names resolve (no component is named like the first part of a variable) and, with the
   dependencies the FMUs declare, it finds no algebraic loop to iterate on. OMSimulator orders
   the two FMUs by those dependencies (the vehicle first, the engine then sees the vehicle's
   new outputs) where the main job steps both from the same inputs (Jacobi), so the figures
-  agree to the coupling's first order in the step, not to round-off.
+  agree to the coupling's first order in the step, not to round-off. OMSimulator ends a run
+  on any fmi2Warning from fmi2DoStep; the TbccEngine logs its warnings and returns fmi2OK.
 * a single-FMU SSP of each model (written here: SystemStructure.ssd and the FMU) runs the
   model's default experiment to the outputs fmpy gets stepping the same FMU with the same
   communication step, within 1e-9 relative.
@@ -76,10 +76,6 @@ def main_summary():
     return figures
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "OMSimulator 3 ends a run on any fmi2Warning from fmi2DoStep, and the TbccEngine warns in "
-    "the transition near Mach 2.6 (turbofan held at its last solved point while the valve "
-    "closes); open: whether such a step should return fmi2OK with the warning only logged"))
 def test_mission_ssp_reaches_the_main_jobs_figures(main_summary, tmp_path):
     ssp = interop.fmu_file("HypersonicVehicle").with_name("TbccMission.ssp")
     system = mission.read_system(ssp)
