@@ -399,7 +399,8 @@ pub struct DefaultExperiment {
 /// Everything the export layer needs to know about a model besides its behaviour.
 #[derive(Clone, Debug)]
 pub struct ModelInfo {
-    /// Model name and modelIdentifier (the binary is `binaries/linux64/<name>.so`).
+    /// Model name and modelIdentifier (the binaries are `binaries/linux64/<name>.so` and
+    /// `binaries/win64/<name>.dll`).
     pub name: &'static str,
     pub description: &'static str,
     pub version: &'static str,
