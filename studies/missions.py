@@ -5,7 +5,7 @@ Wang et al. 2011 chose the transition Mach number from two constraints: the turb
 fan-face total temperature must stay below its limit until the transition (not too late),
 and the installed thrust may deviate at most 10 % through it. The study flies the default
 mission (the 50 kPa climb of ssp/TbccMission) and the 30 and 70 kPa climbs with
-`engine.transition.Mach` from 2.0 to 3.5 by 0.1 and applies both constraints to the summary
+`TbccEngine.transition.Mach` from 2.0 to 3.5 by 0.1 and applies both constraints to the summary
 figures of each mission.
 """
 
@@ -17,9 +17,9 @@ import numpy as np
 from . import paths, tasks
 from .runner import Run, key_of
 
-TRANSITION = "engine.transition.Mach"
-DYNAMIC_PRESSURE = "vehicle.guidance.dynamicPressure"
-TT2_LIMIT = "engine.limits.Tt2Max"
+TRANSITION = "TbccEngine.transition.Mach"
+DYNAMIC_PRESSURE = "HypersonicVehicle.guidance.dynamicPressure"
+TT2_LIMIT = "TbccEngine.limits.Tt2Max"
 THRUST_DEVIATION_LIMIT = 0.10  # Wang et al. 2011: at most 10 % through the transition
 # The transition starts at the first communication point at or above transition.Mach;
 # a start this far below it was forced early by the fan-face temperature limit.

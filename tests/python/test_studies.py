@@ -53,25 +53,25 @@ def test_overrides_failures_and_rerun(tmp_path, binaries):
     # Short missions: the climb ends at Mach 1.0 or 1.2 (guidance.targetMach), before any
     # transition. transition.Mach 9 is outside the FMU's [2, 3.5]: those runs fail.
     out = tmp_path / "missions.csv"
-    args = ["missions", "--set", "vehicle.guidance.targetMach=1.0,1.2",
-            "--set", "engine.transition.Mach=2.5,9", "--workers", "2", "--out", str(out)]
+    args = ["missions", "--set", "HypersonicVehicle.guidance.targetMach=1.0,1.2",
+            "--set", "TbccEngine.transition.Mach=2.5,9", "--workers", "2", "--out", str(out)]
     study(args)
     rows = read_table(out)
     assert len(rows) == 4
     for target in ("1.0", "1.2"):
-        ok = rows[f"vehicle.guidance.targetMach={target};engine.transition.Mach=2.5"]
+        ok = rows[f"HypersonicVehicle.guidance.targetMach={target};TbccEngine.transition.Mach=2.5"]
         assert ok["status"] == "ok", ok["message"]
         final = float(ok["final_mach"])
         assert float(target) <= final < float(target) + 0.01
         assert ok["transition_start_mach"] == ""  # never reached
         assert float(ok["tt2_max_before_transition"]) > 288.0
         assert 0.0 < float(ok["surge_margin_min"]) < 100.0  # percent, as pyCycle's SMN
-        bad = rows[f"vehicle.guidance.targetMach={target};engine.transition.Mach=9"]
+        bad = rows[f"HypersonicVehicle.guidance.targetMach={target};TbccEngine.transition.Mach=9"]
         assert bad["status"] == "failed"
         assert "transition.Mach" in bad["message"] and "3.5" in bad["message"], bad["message"]
-    assert (float(rows["vehicle.guidance.targetMach=1.2;engine.transition.Mach=2.5"]
+    assert (float(rows["HypersonicVehicle.guidance.targetMach=1.2;TbccEngine.transition.Mach=2.5"]
                   ["final_time"])
-            > float(rows["vehicle.guidance.targetMach=1.0;engine.transition.Mach=2.5"]
+            > float(rows["HypersonicVehicle.guidance.targetMach=1.0;TbccEngine.transition.Mach=2.5"]
                     ["final_time"]))
     # The rerun runs nothing and leaves the table as it was.
     before = out.read_text()

@@ -1,5 +1,5 @@
 //! Parameter overrides of a mission: `component.variable=value` (for example
-//! `engine.transition.Mach=3.0` or `vehicle.guidance.dynamicPressure=30000`), applied to the
+//! `TbccEngine.transition.Mach=3.0` or `HypersonicVehicle.guidance.dynamicPressure=30000`), applied to the
 //! SSP's parameter values before the run, so that one packed SSP flies any variant of the
 //! default mission. The type of each value comes from the component FMU's
 //! modelDescription.xml; its range is the FMU's to check (it refuses a value outside
@@ -131,12 +131,12 @@ mod tests {
 
     #[test]
     fn parses_component_variable_value() {
-        let o: Override = "engine.transition.Mach=3.0".parse().unwrap();
-        assert_eq!(o.component, "engine");
+        let o: Override = "TbccEngine.transition.Mach=3.0".parse().unwrap();
+        assert_eq!(o.component, "TbccEngine");
         assert_eq!(o.variable, "transition.Mach");
         assert_eq!(o.text, "3.0");
         for bad in [
-            "engine.transition.Mach",
+            "TbccEngine.transition.Mach",
             "transitionMach=3",
             ".x=1",
             "engine.=1",
@@ -148,14 +148,14 @@ mod tests {
     #[test]
     fn values_follow_the_variable_type() {
         let o = |text: &str| Override {
-            component: "engine".into(),
+            component: "TbccEngine".into(),
             variable: "engine.count".into(),
             text: text.into(),
         };
         assert_eq!(parse_value(&o("2"), "Integer"), Ok(Value::Integer(2)));
         assert!(parse_value(&o("2.5"), "Integer")
             .unwrap_err()
-            .contains("engine.engine.count=2.5"));
+            .contains("TbccEngine.engine.count=2.5"));
         assert_eq!(parse_value(&o("2.5"), "Real"), Ok(Value::Real(2.5)));
         assert!(parse_value(&o("nan"), "Real").is_err());
         assert!(parse_value(&o("inf"), "Real").is_err());
