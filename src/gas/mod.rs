@@ -19,6 +19,7 @@
 
 pub mod burner;
 pub mod duct;
+pub mod equilibrium;
 pub mod error;
 pub mod expansion;
 mod model;

@@ -1,0 +1,1 @@
+//! Tabulated equilibrium properties (placeholder, replaced below).
