@@ -35,6 +35,7 @@ pub mod table;
 pub use gibbs::{equilibrate_hp, equilibrate_sp, equilibrate_tp};
 pub use reactants::{EquilibriumFuel, Reactants, MAX_FUEL_AIR_RATIO};
 pub use state::EquilibriumState;
+pub use table::{EquilibriumTable, TableGrid, TabulatedState};
 
 use crate::error::RangeError;
 use species::ELEMENT_COUNT;

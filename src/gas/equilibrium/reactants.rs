@@ -73,6 +73,21 @@ impl EquilibriumFuel {
         self.formation_enthalpy / (self.molar_mass() * 1e-3)
     }
 
+    /// Stoichiometric fuel-air ratio with the dry air of [`Reactants::air_and_fuel`]:
+    /// the fuel burns to CO2 and H2O with the air's oxygen not bound in its CO2.
+    pub fn stoichiometric_fuel_air_ratio(&self) -> f64 {
+        let (air, air_molar_mass) = air_composition();
+        let free_oxygen: f64 = air
+            .iter()
+            .map(|&(j, x)| {
+                x * 1e3 / air_molar_mass * (SPECIES[j].atoms[2] - 2.0 * SPECIES[j].atoms[0])
+            })
+            .sum();
+        let oxygen_per_kg_fuel =
+            (2.0 * self.carbon_atoms + 0.5 * self.hydrogen_atoms) * 1e3 / self.molar_mass();
+        free_oxygen / oxygen_per_kg_fuel
+    }
+
     /// Element amounts of 1 kg of fuel, mol/kg.
     fn elements_per_kg(&self) -> [f64; ELEMENT_COUNT] {
         let molecules = 1e3 / self.molar_mass();
