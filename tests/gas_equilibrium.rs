@@ -168,6 +168,33 @@ fn fixed_temperature_states_match_pycycle() {
         "  h          {:+.1} J/kg at {}",
         worst_enthalpy.value, worst_enthalpy.at
     );
+
+    // pyCycle's species standard state is 1 atm, not the data's 1 bar: posed at
+    // the pressure divided by 1.01325 (its ln(p/p0) is ln(p/1 atm)), the same states show
+    // what remains of the difference.
+    let mut shifted: [Worst; 4] = Default::default();
+    let mut shifted_enthalpy = Worst::default();
+    for case in reference("tp") {
+        let (t, p, far) = (case.get("T"), case.get("p"), case.get("far"));
+        let at = format!("T {t} K, p {:.1} kPa, f {far}", p / 1e3);
+        let state = equilibrate_tp(&case.elements(), t, p / 1.01325, None).unwrap();
+        let (_, dcp, dgamma) = compare(&state, &case, &at, &mut shifted);
+        let dh = state.enthalpy() - case.get("h");
+        shifted_enthalpy.update(dh, &at);
+        assert!(
+            dcp.abs() <= 1e-4 && dgamma.abs() <= 1e-4,
+            "{at}: {dcp:e} {dgamma:e}"
+        );
+        assert!(dh.abs() <= 10.0, "{at}: h off by {dh} J/kg");
+    }
+    report(
+        "fixed T and p, with pyCycle's 1 atm standard state",
+        &shifted,
+    );
+    println!(
+        "  h          {:+.1} J/kg at {}",
+        shifted_enthalpy.value, shifted_enthalpy.at
+    );
 }
 
 #[test]

@@ -29,7 +29,7 @@ impl EquilibriumFuel {
     /// Jet-A(g) of the NASA Glenn database, C12H23, enthalpy of formation
     /// -249 720.7 J/mol at 298.15 K (record "L 6/88" as carried in Cantera's
     /// nasa_gas.yaml; the enthalpy of its polynomial at 298.15 K). Its lower heating
-    /// value with these species data is 43.36 MJ/kg.
+    /// value with these species data is 43.35 MJ/kg.
     pub const JET_A: EquilibriumFuel = EquilibriumFuel {
         carbon_atoms: 12.0,
         hydrogen_atoms: 23.0,
