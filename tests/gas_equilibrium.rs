@@ -320,3 +320,43 @@ fn bad_input_gets_a_range_error_naming_it() {
     assert!(Elements::new([f64::NAN, 0.0, 10.0, 10.0, 0.0]).is_err());
     assert!(EquilibriumFuel::new(0.0, 4.0, 0.0).is_err());
 }
+
+#[test]
+fn frozen_flames_are_hotter_than_equilibrium_by_the_dissociation() {
+    // The frozen lean-products model with the same heating value (43.35 MJ/kg, that of
+    // the equilibrium fuel's formation enthalpy) against the equilibrium flame: equal
+    // where nothing dissociates, hotter where dissociation absorbs heat.
+    let fuel = EquilibriumFuel::JET_A;
+    let frozen = tbcc::gas::GasModel::thermally_perfect(
+        tbcc::gas::Fuel::new(23.0 / 12.0, 43.352e6).unwrap(),
+    );
+    println!("frozen minus equilibrium adiabatic flame temperature, K:");
+    println!("  T_in  p atm   f=0.01   f=0.03   f=0.05   f=0.067");
+    for t_in in [300.0, 600.0, 900.0, 1200.0] {
+        for p_atm in [1.0, 10.0] {
+            let mut row = format!("  {t_in:4.0}  {p_atm:5.1}");
+            for far in [0.01, 0.03, 0.05, 0.067] {
+                let reactants = Reactants::air_and_fuel(t_in, &fuel, far).unwrap();
+                let equilibrium = equilibrate_hp(
+                    &reactants.elements,
+                    reactants.enthalpy,
+                    p_atm * 101_325.0,
+                    None,
+                )
+                .unwrap();
+                let products = frozen.gas(far).unwrap();
+                let h = (frozen.air().enthalpy(t_in).unwrap() + far * 43.352e6) / (1.0 + far);
+                // Beyond the frozen model's 3000 K limit it returns a range error.
+                match products.temperature_from_enthalpy(h) {
+                    Ok(t_frozen) => {
+                        let excess = t_frozen - equilibrium.temperature();
+                        row += &format!(" {excess:8.1}");
+                        assert!(excess > -1.0, "T_in {t_in}, {p_atm} atm, f {far}: {excess}");
+                    }
+                    Err(_) => row += "  >3000 K",
+                }
+            }
+            println!("{row}");
+        }
+    }
+}
