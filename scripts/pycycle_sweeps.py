@@ -8,11 +8,14 @@ reference for the cycle's fidelity with equilibrium chemistry (issue 13, item 3)
 * Mach 0.9, 1.2, 1.5, 1.8, 2.0 at 35 kft, T4 = 3100 R;
 * altitude 0, 10, 20, 30 kft at Mach 0.8, T4 = 3100 R.
 
-Afterburner exit temperature held at the case's 3400 R throughout. Each point continues
-from the previous one of its sweep (pyCycle's Newton needs a near start away from the
-design point); a point that fails is recorded with its error rather than left out.
+Afterburner exit temperature held at the case's 3400 R throughout. Each sweep is a
+continuation path from the recorded off-design point (Mach 0.8, 35 kft, 3100 R) in small
+steps, of which only the listed points are recorded; the off-design Newton may take up to
+40 iterations (pyCycle's case allows 10, which fails on the larger steps). A point counts
+as converged when the off-design residual norm is below 1e-6; unconverged points are
+recorded with "converged": false and must not be used.
 
-    python3 scripts/pycycle_sweeps.py     (about 20 s per point)
+    python3 scripts/pycycle_sweeps.py     (20-200 s per point on the shared machine)
 """
 
 import json
@@ -24,11 +27,37 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import pycycle_reference as reference  # noqa: E402
 
 OUT = reference.ROOT / "tests" / "data" / "pycycle_mixedflow_sweeps.json"
-SWEEPS = {
-    "T4_at_M0.8_35kft": [(0.8, 35000.0, t4) for t4 in (3100.0, 2900.0, 2700.0, 3300.0)],
-    "Mach_at_35kft": [(mach, 35000.0, 3100.0) for mach in (0.9, 1.2, 1.5, 1.8, 2.0)],
-    "altitude_at_M0.8": [(0.8, alt, 3100.0) for alt in (30000.0, 20000.0, 10000.0, 0.0)],
+BASE = (0.8, 35000.0, 3100.0)
+# (Mach, altitude ft, T4 R) along each path; the recorded points are in RECORDED.
+PATHS = {
+    "T4_at_M0.8_35kft": [(0.8, 35000.0, t4) for t4 in (2900.0, 2700.0, 2900.0, 3100.0, 3300.0)],
+    "Mach_at_35kft": [(round(0.8 + 0.1 * i, 1), 35000.0, 3100.0) for i in range(1, 13)],
+    "altitude_at_M0.8": [(0.8, 35000.0 - 5000.0 * i, 3100.0) for i in range(1, 8)],
 }
+RECORDED = {
+    "T4_at_M0.8_35kft": [(0.8, 35000.0, t4) for t4 in (2700.0, 2900.0, 3100.0, 3300.0)],
+    "Mach_at_35kft": [(m, 35000.0, 3100.0) for m in (0.9, 1.2, 1.5, 1.8, 2.0)],
+    "altitude_at_M0.8": [(0.8, alt, 3100.0) for alt in (0.0, 10000.0, 20000.0, 30000.0)],
+}
+
+
+def solve(problem, mach, alt, t4):
+    problem.set_val("OD.fc.MN", mach)
+    problem.set_val("OD.fc.alt", alt, units="ft")
+    problem.set_val("OD.balance.rhs:FAR_core", t4, units="degR")
+    start = time.perf_counter()
+    row = {"MN": mach, "alt_ft": alt, "T4_R": t4}
+    try:
+        problem.run_model()
+        row.update(reference.results(problem, "OD"))
+        residual = float(problem.model.OD._residuals.get_norm())
+        row["residual_norm"] = residual
+        row["converged"] = bool(residual < 1e-6)
+    except Exception as error:  # recorded, so a gap in the data is visible
+        row["error"] = f"{type(error).__name__}: {error}"[:300]
+        row["converged"] = False
+    row["seconds"] = time.perf_counter() - start
+    return row
 
 
 def main():
@@ -38,27 +67,19 @@ def main():
     case = json.loads(reference.REFERENCE.read_text())
     problem = reference.build(case["design_inputs"])
     problem.set_solver_print(level=-1)
+    problem.model.OD.nonlinear_solver.options["maxiter"] = 40
     out = {"what": __doc__.splitlines()[0], "units": "pyCycle's English units (lbf, lbm/s, R)",
            "sweeps": {}}
-    for sweep, points in SWEEPS.items():
+    for sweep, path in PATHS.items():
         reference.initial_guess(problem)
-        rows = []
-        for mach, alt, t4 in points:
-            problem.set_val("OD.fc.MN", mach)
-            problem.set_val("OD.fc.alt", alt, units="ft")
-            problem.set_val("OD.balance.rhs:FAR_core", t4, units="degR")
-            start = time.perf_counter()
-            row = {"MN": mach, "alt_ft": alt, "T4_R": t4}
-            try:
-                problem.run_model()
-                row.update(reference.results(problem, "OD"))
-                converged = not problem.model.nonlinear_solver._iter_count >= 10
-                row["converged"] = bool(converged)
-            except Exception as error:  # recorded, so a gap in the data is visible
-                row["error"] = f"{type(error).__name__}: {error}"[:300]
-            row["seconds"] = time.perf_counter() - start
-            rows.append(row)
+        base = solve(problem, *BASE)
+        print(sweep, "base", base, flush=True)
+        rows = [base] if BASE in RECORDED[sweep] else []
+        for point in path:
+            row = solve(problem, *point)
             print(sweep, row, flush=True)
+            if point in RECORDED[sweep] and point not in [(r["MN"], r["alt_ft"], r["T4_R"]) for r in rows]:
+                rows.append(row)
         out["sweeps"][sweep] = rows
         OUT.write_text(json.dumps(out, indent=1))
     print(f"wrote {OUT}")

@@ -10,8 +10,8 @@
 //! interpolant inside the T range with a bisection fallback.
 //!
 //! Default grid ([`TableGrid::default_for`]): T 200-4000 K every 50 K, p 1 kPa-10 MPa
-//! at 8 per decade, f from 0 to stoichiometric on 32 nodes crowded at both ends (77 x 33
-//! x 32 nodes, 3.4 MB, built in about 1.3 s). Error bound, asserted by
+//! at 8 per decade, f from 0 to stoichiometric on 33 nodes crowded at both ends (77 x 33
+//! x 33 nodes, 3.4 MB, built in about 1.3 s). Error bound, asserted by
 //! tests/gas_equilibrium_table.rs against direct solves at all 77 824 cell centres (the
 //! points farthest from the nodes): temperature of an HP or SP state within 0.75 K up
 //! to 3000 K and 1 K to 4000 K, cp_eq within 0.3 %, gamma_s within 0.1 %.
