@@ -24,8 +24,9 @@
 //! (e^0.4 for n and T) per iteration, and a trace species (mole fraction below 1e-8)
 //! rises at most to 1e-4. The iteration starts, as CEA does, from equal amounts of all
 //! species at 3800 K, or from a given neighbouring state. Converged when the weighted
-//! corrections fall below 1e-9 (CEA's 0.5e-5, tightened since each further Newton step
-//! is cheap), after which the trace species take their full step.
+//! corrections fall below 1e-9 and dln T below 1e-7 (CEA's 0.5e-5 and 1e-4, tightened
+//! since each further Newton step is cheap), after which the trace species take their
+//! full step.
 
 use nalgebra::{SMatrix, SVector};
 
@@ -53,6 +54,11 @@ const TRACE_STEP_LN_FRACTION: f64 = -9.210_340_371_976_184;
 const MIN_LN_FRACTION: f64 = -600.0;
 /// Convergence limit of the weighted corrections.
 const CONVERGED: f64 = 1e-9;
+/// Convergence limit of dln T. Looser than [`CONVERGED`] because the records' low and
+/// high fits meet at 1000 K only to about 1e-9 in H/RT: an HP or SP state at the joint
+/// has no exact root and the iteration steps across it by that much (1e-7 is 0.1 mK at
+/// 1000 K).
+const CONVERGED_TEMPERATURE: f64 = 1e-7;
 /// Temperature of CEA's cold start, K.
 const START_TEMPERATURE: f64 = 3800.0;
 /// Total moles of the cold start, mol/kg (CEA's 0.1 mol/g).
@@ -169,7 +175,8 @@ fn solve(
                 trace_rising = true;
             }
         }
-        let converged = largest_weighted <= CONVERGED && d_ln_t.abs() <= CONVERGED && !trace_rising;
+        let converged =
+            largest_weighted <= CONVERGED && d_ln_t.abs() <= CONVERGED_TEMPERATURE && !trace_rising;
         let lambda = if converged {
             1.0
         } else {
