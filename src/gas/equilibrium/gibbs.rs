@@ -252,39 +252,22 @@ fn newton_system(
     t: f64,
     constraint: Constraint,
 ) -> (SMatrix<f64, SIZE, SIZE>, SVector<f64, SIZE>) {
-    let mut a = SMatrix::<f64, SIZE, SIZE>::zeros();
+    let mut a: SMatrix<f64, SIZE, SIZE> = element_block(b0, moles);
     let mut r = SVector::<f64, SIZE>::zeros();
     let total: f64 = moles.iter().sum();
     let n = x.ln_total.exp();
     for (j, record) in SPECIES.iter().enumerate() {
-        let nj = moles[j];
-        if nj == 0.0 {
-            continue;
-        }
-        let h = species.h[j];
-        for k in 0..ELEMENT_COUNT {
-            let akj = record.atoms[k];
-            if akj == 0.0 {
-                continue;
-            }
-            for i in 0..ELEMENT_COUNT {
-                a[(k, i)] += akj * record.atoms[i] * nj;
-            }
-            a[(k, MOLES_ROW)] += akj * nj;
-            a[(MOLES_ROW, k)] += akj * nj;
-            a[(k, ENERGY_ROW)] += akj * nj * h;
-            r[k] += akj * nj * (mu[j] - 1.0);
+        let (nj, h) = (moles[j], species.h[j]);
+        for k in (0..ELEMENT_COUNT).filter(|&k| record.atoms[k] != 0.0) {
+            a[(k, ENERGY_ROW)] += record.atoms[k] * nj * h;
+            r[k] += record.atoms[k] * nj * (mu[j] - 1.0);
         }
         a[(MOLES_ROW, ENERGY_ROW)] += nj * h;
         r[MOLES_ROW] += nj * mu[j];
     }
-    for k in 0..ELEMENT_COUNT {
-        if b0[k] > 0.0 {
-            // b0_k - b_k + sum a_kj n_j mu_j: b_k was subtracted term by term above.
-            r[k] += b0[k];
-        } else {
-            a[(k, k)] = 1.0;
-        }
+    for k in (0..ELEMENT_COUNT).filter(|&k| b0[k] > 0.0) {
+        // b0_k - b_k + sum a_kj n_j mu_j: b_k was subtracted term by term above.
+        r[k] += b0[k];
     }
     a[(MOLES_ROW, MOLES_ROW)] = total - n;
     r[MOLES_ROW] += n - total;
@@ -324,6 +307,31 @@ fn newton_system(
         }
     }
     (a, r)
+}
+
+/// The element block shared by the Newton system and the derivative systems (RP-1311
+/// eqs. 2.24 and 2.56): `sum_j a_kj a_ij n_j` for elements k, i and `b_k = sum_j a_kj
+/// n_j` in row and column `ELEMENT_COUNT`. An element absent from the mixture gets a
+/// unit diagonal, so that its potential is zero.
+pub(crate) fn element_block<const N: usize>(
+    b0: &[f64; ELEMENT_COUNT],
+    moles: &[f64; SPECIES_COUNT],
+) -> SMatrix<f64, N, N> {
+    let mut a = SMatrix::<f64, N, N>::zeros();
+    for (record, &nj) in SPECIES.iter().zip(moles).filter(|(_, &nj)| nj != 0.0) {
+        for k in (0..ELEMENT_COUNT).filter(|&k| record.atoms[k] != 0.0) {
+            let akj = record.atoms[k];
+            for i in 0..ELEMENT_COUNT {
+                a[(k, i)] += akj * record.atoms[i] * nj;
+            }
+            a[(k, ELEMENT_COUNT)] += akj * nj;
+            a[(ELEMENT_COUNT, k)] += akj * nj;
+        }
+    }
+    for k in (0..ELEMENT_COUNT).filter(|&k| b0[k] == 0.0) {
+        a[(k, k)] = 1.0;
+    }
+    a
 }
 
 /// CEA's control factor lambda (RP-1311 eqs. 3.1-3.3).

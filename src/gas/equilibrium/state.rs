@@ -31,6 +31,7 @@
 use nalgebra::{SMatrix, SVector};
 
 use super::data::{SPECIES, SPECIES_COUNT};
+use super::gibbs::element_block;
 use super::species::{species_index, SpeciesProperties, ELEMENT_COUNT};
 use super::{Elements, STANDARD_PRESSURE};
 use crate::gas::species::UNIVERSAL_GAS_CONSTANT;
@@ -211,37 +212,20 @@ fn derivatives(
     moles: &[f64; SPECIES_COUNT],
     species: &SpeciesProperties,
 ) -> ([f64; SIZE], [f64; SIZE]) {
-    let b0 = elements.amounts();
-    let mut a = SMatrix::<f64, SIZE, SIZE>::zeros();
+    let a: SMatrix<f64, SIZE, SIZE> = element_block(&elements.amounts(), moles);
     let mut rhs_t = SVector::<f64, SIZE>::zeros();
     let mut rhs_p = SVector::<f64, SIZE>::zeros();
     for (j, record) in SPECIES.iter().enumerate() {
         let nj = moles[j];
-        if nj == 0.0 {
-            continue;
-        }
         for k in 0..ELEMENT_COUNT {
-            let akj = record.atoms[k];
-            if akj == 0.0 {
-                continue;
-            }
-            for i in 0..ELEMENT_COUNT {
-                a[(k, i)] += akj * record.atoms[i] * nj;
-            }
-            a[(k, ELEMENT_COUNT)] += akj * nj;
-            a[(ELEMENT_COUNT, k)] += akj * nj;
-            rhs_t[k] -= akj * nj * species.h[j];
-            rhs_p[k] += akj * nj;
+            rhs_t[k] -= record.atoms[k] * nj * species.h[j];
+            rhs_p[k] += record.atoms[k] * nj;
         }
         rhs_t[ELEMENT_COUNT] -= nj * species.h[j];
         rhs_p[ELEMENT_COUNT] += nj;
     }
-    for (k, &amount) in b0.iter().enumerate() {
-        if amount == 0.0 {
-            a[(k, k)] = 1.0;
-        }
-    }
     let lu = a.lu();
+    // The matrix is the element block of the converged Newton system, regular there.
     let solve = |rhs: &SVector<f64, SIZE>| {
         let x = lu.solve(rhs).unwrap_or_else(SVector::zeros);
         std::array::from_fn(|i| x[i])
