@@ -47,7 +47,7 @@ fn main() {
     let report = |name: &str, ns: f64| println!("{name:<58} {:>9.2} us/call", ns / 1e3);
 
     report(
-        "TP, cold start (CEA's 3800 K equal amounts)",
+        "TP, cold start (complete-combustion estimate)",
         median_per_case(|i| {
             let (r, p) = &cases[i];
             let t = flames[i].temperature();

@@ -22,8 +22,9 @@
 //! with S_j = S0_j - R ln(n_j/n) - R ln(p/p0). The step is damped by CEA's control
 //! factor (eqs. 3.1-3.3): no major species, n or T changes by more than a factor e^2
 //! (e^0.4 for n and T) per iteration, and a trace species (mole fraction below 1e-8)
-//! rises at most to 1e-4. The iteration starts, as CEA does, from equal amounts of all
-//! species at 3800 K, or from a given neighbouring state. Converged when the weighted
+//! rises at most to 1e-4. The iteration starts from a given neighbouring state, or for a
+//! lean mixture from its complete-combustion products at 2000 K; should that not
+//! converge, from CEA's own start, equal amounts of all species at 3800 K. Converged when the weighted
 //! corrections fall below 1e-9 and dln T below 1e-7 (CEA's 0.5e-5 and 1e-4, tightened
 //! since each further Newton step is cheap), after which the trace species take their
 //! full step.
@@ -31,7 +32,7 @@
 use nalgebra::{SMatrix, SVector};
 
 use super::data::{SPECIES, SPECIES_COUNT};
-use super::species::{SpeciesProperties, ELEMENT_COUNT};
+use super::species::{species_index, SpeciesProperties, ELEMENT_COUNT};
 use super::state::EquilibriumState;
 use super::{
     Elements, EquilibriumError, MAX_PRESSURE, MAX_TEMPERATURE, MIN_PRESSURE, MIN_TEMPERATURE,
@@ -63,6 +64,8 @@ const CONVERGED_TEMPERATURE: f64 = 1e-7;
 const START_TEMPERATURE: f64 = 3800.0;
 /// Total moles of the cold start, mol/kg (CEA's 0.1 mol/g).
 const START_TOTAL_MOLES: f64 = 100.0;
+/// Temperature of the complete-combustion start, K.
+const PRODUCTS_START_TEMPERATURE: f64 = 2000.0;
 
 /// Which pair of state variables is given besides the pressure.
 #[derive(Debug, Clone, Copy)]
@@ -138,7 +141,33 @@ fn solve(
     let present: [bool; SPECIES_COUNT] = std::array::from_fn(|j| {
         (0..ELEMENT_COUNT).all(|e| SPECIES[j].atoms[e] == 0.0 || b0[e] > 0.0)
     });
-    let mut x = starting_iterate(&present, constraint, start);
+    let starts = match start {
+        Some(state) => [Some(neighbour_start(state, constraint)), None],
+        None => [products_start(&b0, &present, constraint), None],
+    };
+    let mut result = Err(EquilibriumError::NotConverged { iterations: 0 });
+    // The given or estimated start first; CEA's cold start if that does not converge.
+    for first in starts
+        .into_iter()
+        .flatten()
+        .chain(std::iter::once(cea_start(&present, constraint)))
+    {
+        result = iterate(elements, pressure, constraint, &present, first);
+        if !matches!(result, Err(EquilibriumError::NotConverged { .. })) {
+            break;
+        }
+    }
+    result
+}
+
+fn iterate(
+    elements: &Elements,
+    pressure: f64,
+    constraint: Constraint,
+    present: &[bool; SPECIES_COUNT],
+    mut x: Iterate,
+) -> Result<EquilibriumState, EquilibriumError> {
+    let b0 = elements.amounts();
     let ln_p = (pressure / STANDARD_PRESSURE).ln();
     let mut pinned = 0;
     for _ in 0..MAX_ITERATIONS {
@@ -180,7 +209,7 @@ fn solve(
         let lambda = if converged {
             1.0
         } else {
-            control_factor(&x, &present, &d_ln_moles, d_ln_total, d_ln_t)
+            control_factor(&x, present, &d_ln_moles, d_ln_total, d_ln_t)
         };
         for j in (0..SPECIES_COUNT).filter(|&j| present[j]) {
             x.ln_moles[j] =
@@ -200,7 +229,7 @@ fn solve(
                 *elements,
                 x.temperature,
                 pressure,
-                &present,
+                present,
                 x.ln_moles,
             ));
         }
@@ -210,34 +239,74 @@ fn solve(
     })
 }
 
-fn starting_iterate(
-    present: &[bool; SPECIES_COUNT],
-    constraint: Constraint,
-    start: Option<&EquilibriumState>,
-) -> Iterate {
-    let temperature = match constraint {
+/// The temperature to start from: the given one for TP, else `guess`.
+fn start_temperature(constraint: Constraint, guess: f64) -> f64 {
+    match constraint {
         Constraint::Temperature(t) => t,
-        _ => start.map_or(START_TEMPERATURE, |s| s.temperature()),
-    };
-    if let Some(state) = start {
-        let ln_total = state.total_moles().ln();
-        let moles = state.moles();
-        let ln_moles = std::array::from_fn(|j| {
-            // A species absent from the start gets a trace amount.
-            (moles[j].max(1e-30)).ln().max(ln_total + MIN_LN_FRACTION)
-        });
-        return Iterate {
-            ln_moles,
-            ln_total,
-            temperature,
-        };
+        _ => guess,
     }
+}
+
+/// Start from a neighbouring state.
+fn neighbour_start(state: &EquilibriumState, constraint: Constraint) -> Iterate {
+    let ln_total = state.total_moles().ln();
+    let moles = state.moles();
+    Iterate {
+        // A species absent from the start gets a trace amount.
+        ln_moles: std::array::from_fn(|j| {
+            (moles[j].max(1e-30)).ln().max(ln_total + MIN_LN_FRACTION)
+        }),
+        ln_total,
+        temperature: start_temperature(constraint, state.temperature()),
+    }
+}
+
+/// CEA's cold start: equal amounts of all species, 3800 K.
+fn cea_start(present: &[bool; SPECIES_COUNT], constraint: Constraint) -> Iterate {
     let count = present.iter().filter(|&&p| p).count() as f64;
     Iterate {
         ln_moles: [(START_TOTAL_MOLES / count).ln(); SPECIES_COUNT],
         ln_total: START_TOTAL_MOLES.ln(),
-        temperature,
+        temperature: start_temperature(constraint, START_TEMPERATURE),
     }
+}
+
+/// A lean mixture's complete-combustion products (N2, Ar, CO2, H2O, O2) with every
+/// other species at a mole fraction of 1e-6, at 2000 K unless T is given; `None` for a
+/// mixture with no oxygen to spare.
+fn products_start(
+    b0: &[f64; ELEMENT_COUNT],
+    present: &[bool; SPECIES_COUNT],
+    constraint: Constraint,
+) -> Option<Iterate> {
+    let [carbon, hydrogen, oxygen, nitrogen, argon] = *b0;
+    let free_oxygen = 0.5 * (oxygen - 2.0 * carbon - 0.5 * hydrogen);
+    if free_oxygen <= 0.0 {
+        return None;
+    }
+    let major = [
+        ("N2", 0.5 * nitrogen),
+        ("Ar", argon),
+        ("CO2", carbon),
+        ("H2O", 0.5 * hydrogen),
+        ("O2", free_oxygen),
+    ];
+    let total: f64 = major.iter().map(|(_, n)| n).sum();
+    let mut moles = [1e-6 * total; SPECIES_COUNT];
+    for (name, n) in major {
+        if let Some(j) = species_index(name) {
+            moles[j] = n.max(1e-6 * total);
+        }
+    }
+    let total: f64 = (0..SPECIES_COUNT)
+        .filter(|&j| present[j])
+        .map(|j| moles[j])
+        .sum();
+    Some(Iterate {
+        ln_moles: moles.map(f64::ln),
+        ln_total: total.ln(),
+        temperature: start_temperature(constraint, PRODUCTS_START_TEMPERATURE),
+    })
 }
 
 /// The reduced Newton system of RP-1311 eqs. 2.24-2.28 (see the module notes).
