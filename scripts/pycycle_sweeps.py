@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Makes tests/data/pycycle_mixedflow_sweeps.json: NASA pyCycle's mixed-flow turbofan
+"""Makes tests/data/pycycle_sweeps/SWEEP.json: NASA pyCycle's mixed-flow turbofan
 (the case of ../shared/reference/pycycle-mixedflow-turbofan.json, built by
 scripts/pycycle_reference.py) solved off design along three independent sweeps, the
 reference for the cycle's fidelity with equilibrium chemistry (issue 13, item 3):
@@ -8,14 +8,16 @@ reference for the cycle's fidelity with equilibrium chemistry (issue 13, item 3)
 * Mach 0.9, 1.2, 1.5, 1.8, 2.0 at 35 kft, T4 = 3100 R;
 * altitude 0, 10, 20, 30 kft at Mach 0.8, T4 = 3100 R.
 
-Afterburner exit temperature held at the case's 3400 R throughout. Each sweep is a
-continuation path from the recorded off-design point (Mach 0.8, 35 kft, 3100 R) in small
-steps, of which only the listed points are recorded; the off-design Newton may take up to
+Afterburner exit temperature held at the case's 3400 R throughout. Each sweep is solved
+on a freshly built problem (pyCycle does not recover from a reset of its guesses after a
+converged solution) as a continuation path from the recorded off-design point (Mach 0.8,
+35 kft, 3100 R) in small steps, of which only the listed points are recorded; the off-design Newton may take up to
 40 iterations (pyCycle's case allows 10, which fails on the larger steps). A point counts
 as converged when the off-design residual norm is below 1e-6; unconverged points are
 recorded with "converged": false and must not be used.
 
-    python3 scripts/pycycle_sweeps.py     (20-200 s per point on the shared machine)
+    python3 scripts/pycycle_sweeps.py [SWEEP ...]   (all three by default; 20-300 s per
+                                                     point on the shared machine)
 """
 
 import json
@@ -26,7 +28,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import pycycle_reference as reference  # noqa: E402
 
-OUT = reference.ROOT / "tests" / "data" / "pycycle_mixedflow_sweeps.json"
+OUT_DIR = reference.ROOT / "tests" / "data" / "pycycle_sweeps"
 BASE = (0.8, 35000.0, 3100.0)
 # (Mach, altitude ft, T4 R) along each path; the recorded points are in RECORDED.
 PATHS = {
@@ -65,25 +67,26 @@ def main():
     import os
     os.chdir(reference.ROOT / "target")  # OpenMDAO writes its report folders to the cwd
     case = json.loads(reference.REFERENCE.read_text())
-    problem = reference.build(case["design_inputs"])
-    problem.set_solver_print(level=-1)
-    problem.model.OD.nonlinear_solver.options["maxiter"] = 40
-    out = {"what": __doc__.splitlines()[0], "units": "pyCycle's English units (lbf, lbm/s, R)",
-           "sweeps": {}}
-    for sweep, path in PATHS.items():
+    OUT_DIR.mkdir(parents=True, exist_ok=True)
+    for sweep in sys.argv[1:] or list(PATHS):
+        problem = reference.build(case["design_inputs"])
+        problem.set_solver_print(level=-1)
+        problem.model.OD.nonlinear_solver.options["maxiter"] = 40
         reference.initial_guess(problem)
         base = solve(problem, *BASE)
         print(sweep, "base", base, flush=True)
         rows = [base] if BASE in RECORDED[sweep] else []
-        for point in path:
+        for point in PATHS[sweep]:
             row = solve(problem, *point)
             print(sweep, row, flush=True)
-            if point in RECORDED[sweep] and point not in [(r["MN"], r["alt_ft"], r["T4_R"]) for r in rows]:
+            done = [(r["MN"], r["alt_ft"], r["T4_R"]) for r in rows]
+            if point in RECORDED[sweep] and point not in done:
                 rows.append(row)
-        out["sweeps"][sweep] = rows
-        OUT.write_text(json.dumps(out, indent=1))
-    print(f"wrote {OUT}")
-
+        out = {"what": __doc__.splitlines()[0], "sweep": sweep,
+               "units": "pyCycle's English units (lbf, lbm/s, R)", "points": rows}
+        path = OUT_DIR / f"{sweep}.json"
+        path.write_text(json.dumps(out, indent=1))
+        print(f"wrote {path}")
 
 if __name__ == "__main__":
     main()
