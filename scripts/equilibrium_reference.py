@@ -25,7 +25,7 @@ exactly the problem pyCycle solved.
 
     target/pyc-venv/bin/python scripts/equilibrium_reference.py
 (the venv: python3 -m venv target/pyc-venv; target/pyc-venv/bin/pip install
-om-pycycle==4.4.0 'numpy<2.4'). Takes about a minute.
+om-pycycle==4.4.0 'numpy<2.4'). Takes about 15 s.
 """
 
 import csv
