@@ -55,8 +55,8 @@ use super::unknowns::{
     OFF_DESIGN_UNKNOWN_NAMES,
 };
 
-/// Highest flight Mach number accepted.
-pub const MAX_FLIGHT_MACH: f64 = 3.5;
+/// Highest flight Mach number accepted (the TBCC turbine leg's Mach 3.6, issue 12).
+pub const MAX_FLIGHT_MACH: f64 = 3.6;
 
 /// Referred turbine speed N/sqrt(Tt), rpm/sqrt(K).
 fn referred_speed(inlet: &FlowStation, speed: f64) -> f64 {

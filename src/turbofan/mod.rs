@@ -8,6 +8,7 @@
 //! * [`cycle`]: the element chain in design and off-design modes.
 //! * [`engine`]: design balance, map scaling, off-design balance with warm starts.
 //! * [`power`]: power setting (throttle, afterburner) and continuation over the envelope.
+//! * [`limiter`]: N1, N2 and Tt4 held by lowering the demanded Tt4.
 //! * [`transient`]: spool dynamics with rotor inertias.
 //! * [`unknowns`]: the named unknowns and residuals of the balances, the spool pair.
 //! * [`error`]: the module's error values.
@@ -17,6 +18,7 @@ pub mod cycle;
 pub mod definition;
 pub mod engine;
 pub mod error;
+pub mod limiter;
 pub mod map;
 pub mod power;
 pub mod transient;
