@@ -4,12 +4,10 @@
 //! their limits by the limiter (a limit reached is a lower Tt4, not a failure), finite
 //! performance, positive airflow and fuel flow. Prints every point and the worst case.
 
-use tbcc::atmosphere::constant_q_point;
 use tbcc::resources;
-use tbcc::turbofan::definition::{AltitudeKind, FlightCondition};
+use tbcc::turbofan::paths::{constant_q_flight, TBCC_PATH_DYNAMIC_PRESSURES_PA};
 use tbcc::turbofan::{EngineDefinition, PowerSetting, Turbofan};
 
-const DYNAMIC_PRESSURES_PA: [f64; 3] = [30_000.0, 50_000.0, 70_000.0];
 const MACH_STEP: f64 = 0.1;
 const MAX_MACH: f64 = 3.6;
 
@@ -22,26 +20,18 @@ fn constant_q_paths_converge_with_limits_held() {
     let engine = Turbofan::design(definition).unwrap();
     let limits = engine.definition().limits;
     let mut failures = Vec::new();
-    let (mut points, mut held) = (0, 0);
+    let (mut points, mut held, mut held_by_convergence) = (0, 0, 0);
     let mut worst_fraction = (0.0_f64, String::new());
     let mut hottest_fan_face = (0.0_f64, String::new());
-    for q in DYNAMIC_PRESSURES_PA {
+    for q in TBCC_PATH_DYNAMIC_PRESSURES_PA {
         for afterburner in [0.0, 1.0] {
             for throttle in [0.0, 0.5, 1.0] {
                 let mut solver = engine.off_design_solver();
                 let steps = (MAX_MACH / MACH_STEP).round() as usize;
                 for step in 0..=steps {
                     let mach = step as f64 * MACH_STEP;
-                    let altitude_m = constant_q_point(q, mach, 0.0, 10_000.0)
-                        .unwrap()
-                        .altitude
-                        .max(0.0);
-                    let flight = FlightCondition {
-                        mach,
-                        altitude_m,
-                        altitude_kind: AltitudeKind::Geometric,
-                        temperature_offset_k: 0.0,
-                    };
+                    let flight = constant_q_flight(q, mach).unwrap();
+                    let altitude_m = flight.altitude_m;
                     let setting = PowerSetting {
                         throttle,
                         afterburner,
@@ -64,6 +54,11 @@ fn constant_q_paths_converge_with_limits_held() {
                             let fraction = engine.limit_fraction(&result.solution);
                             if result.limited {
                                 held += 1;
+                                // Held below every named limit: the demand did not
+                                // converge (a map edge), so the limiter backed off.
+                                if fraction < 0.999 {
+                                    held_by_convergence += 1;
+                                }
                             }
                             println!(
                                 "{label}: Fn {:.0} N, TSFC {:.3e}, Tt2 {:.0} K, Tt4 {:.0} (asked {:.0}) K, N1 {:.1} %, N2 {:.1} %, limit fraction {fraction:.4}",
@@ -99,7 +94,7 @@ fn constant_q_paths_converge_with_limits_held() {
         }
     }
     println!(
-        "{points} points, {held} held by a limit, {} failed; highest limit fraction {:.4} at {}; hottest fan face {:.0} K (limit {:.0} K) at {}",
+        "{points} points, {held} held by a limit ({held_by_convergence} of them below N1, N2 and Tt4 limits: the demand did not converge), {} failed; highest limit fraction {:.4} at {}; hottest fan face {:.0} K (limit {:.0} K) at {}",
         failures.len(),
         worst_fraction.0,
         worst_fraction.1,

@@ -9,6 +9,7 @@
 //! * [`engine`]: design balance, map scaling, off-design balance with warm starts.
 //! * [`power`]: power setting (throttle, afterburner) and continuation over the envelope.
 //! * [`limiter`]: N1, N2 and Tt4 held by lowering the demanded Tt4.
+//! * [`paths`]: the constant dynamic-pressure flight paths of the TBCC climb.
 //! * [`transient`]: spool dynamics with rotor inertias.
 //! * [`unknowns`]: the named unknowns and residuals of the balances, the spool pair.
 //! * [`error`]: the module's error values.
@@ -20,6 +21,7 @@ pub mod engine;
 pub mod error;
 pub mod limiter;
 pub mod map;
+pub mod paths;
 pub mod power;
 pub mod transient;
 pub mod unknowns;
