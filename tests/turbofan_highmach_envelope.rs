@@ -105,3 +105,53 @@ fn constant_q_paths_converge_with_limits_held() {
     assert!(hottest_fan_face.0 <= limits.max_tt2_k);
     assert!(failures.is_empty(), "{failures:#?}");
 }
+
+/// Mach 0-3.6 x altitude 0-25 km at maximum dry and maximum reheat, the limits held:
+/// prints a map per setting (`.` converged with every named limit held, `c` held below
+/// them because the demand did not converge, `T` Tt2 above its limit, `x` no solution)
+/// for the envelope drawn in docs/turbofan.md. Every solution is finite.
+#[test]
+fn mach_altitude_map_of_named_limits() {
+    let definition = EngineDefinition::from_json_path(
+        resources::repository().join("engines/tbcc_turbofan.json"),
+    )
+    .unwrap();
+    let engine = Turbofan::design(definition).unwrap();
+    let max_tt2 = engine.definition().limits.max_tt2_k;
+    for afterburner in [0.0, 1.0] {
+        println!(
+            "throttle 1, afterburner {afterburner}: rows altitude km, columns Mach 0.0..3.6 by 0.2"
+        );
+        for altitude_km in (0..=25).rev().step_by(5) {
+            let mut solver = engine.off_design_solver();
+            let mut row = String::new();
+            for step in 0..=18 {
+                let flight = tbcc::turbofan::definition::FlightCondition {
+                    mach: f64::from(step) * 0.2,
+                    altitude_m: f64::from(altitude_km) * 1000.0,
+                    altitude_kind: tbcc::turbofan::definition::AltitudeKind::Geometric,
+                    temperature_offset_k: 0.0,
+                };
+                let setting = PowerSetting {
+                    throttle: 1.0,
+                    afterburner,
+                };
+                row.push(match engine.solve_held(&mut solver, flight, setting) {
+                    Ok(held) => {
+                        let p = held.solution.performance;
+                        assert!(p.net_thrust_n.is_finite() && p.fuel_flow_kg_s.is_finite());
+                        if p.tt2_k > max_tt2 {
+                            'T'
+                        } else if held.limited && engine.limit_fraction(&held.solution) < 0.999 {
+                            'c'
+                        } else {
+                            '.'
+                        }
+                    }
+                    Err(_) => 'x',
+                });
+            }
+            println!("{altitude_km:>3} {row}");
+        }
+    }
+}
