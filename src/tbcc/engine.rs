@@ -37,6 +37,12 @@
 //!
 //! After the turbofan has shut down its spools run down with [`SPOOL_RUNDOWN_TIME`]
 //! (windmilling is not modelled); a relight re-trims it at the flight condition.
+//!
+//! A trim that fails (a point the turbofan cannot reach: an R-line or a gas table at its
+//! bound) is remembered with its operating point ([`FailedTrim`], saved with the FMU state):
+//! the sub-steps after it give the same failure at once instead of repeating the whole
+//! continuation, until the point has moved by more than [`TrimRetry`]'s distances or
+//! [`TRIM_RETRY_INTERVAL`] has passed (issue 17 item 6: a 20 ms sub-step cost 12 ms there).
 
 use serde::{Deserialize, Serialize};
 
@@ -71,6 +77,75 @@ pub const AFTERBURNER_FILL_TIME: f64 = 0.4;
 const MIN_STREAM_FRACTION: f64 = 1e-3;
 /// Highest flight Mach number the turbofan is solved at.
 const TURBOFAN_MAX_MACH: f64 = crate::turbofan::engine::MAX_FLIGHT_MACH;
+/// Simulated time after which a failed trim is tried again wherever the point is, s: a
+/// bound on how long a remembered failure stands (the solver's warm start, which a failed
+/// continuation leaves part of the way, is the one thing besides the point that changes).
+pub const TRIM_RETRY_INTERVAL: f64 = 1.0;
+
+/// How far the turbofan's operating point must move from a failed trim before it is tried
+/// again (assumed: a few per cent of each input's span, small against the distances over
+/// which the engine's limits move; the default engine's Tt4 spans 678 K from idle to
+/// maximum dry, so 10 K is 1.5 % of throttle).
+struct TrimRetry;
+
+impl TrimRetry {
+    const MACH: f64 = 0.01;
+    /// m.
+    const ALTITUDE: f64 = 100.0;
+    /// K.
+    const TEMPERATURE_OFFSET: f64 = 1.0;
+    /// Main-burner and afterburner exit temperature, K.
+    const BURNER_TEMPERATURE: f64 = 10.0;
+    /// Inlet recovery Pt2/Pt0.
+    const INLET_RECOVERY: f64 = 0.005;
+}
+
+/// A trim of the turbofan's steady balance that failed: its operating point, its error and
+/// the simulated time since.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+struct FailedTrim {
+    point: OperatingPoint,
+    error: String,
+    /// s.
+    age: f64,
+}
+
+impl FailedTrim {
+    /// Whether a trim at `point` would repeat this failure: the point is within the
+    /// [`TrimRetry`] distances of the failed one, with the afterburner lit or not alike, and
+    /// [`TRIM_RETRY_INTERVAL`] has not passed.
+    fn repeated_at(&self, point: &OperatingPoint) -> bool {
+        let near = |a: f64, b: f64, distance: f64| (a - b).abs() <= distance;
+        let (failed, flight) = (&self.point, &point.flight);
+        let reheat = match (
+            failed.afterburner_temperature_k,
+            point.afterburner_temperature_k,
+        ) {
+            (Some(a), Some(b)) => near(a, b, TrimRetry::BURNER_TEMPERATURE),
+            (None, None) => true,
+            _ => false,
+        };
+        let recovery = match (failed.inlet_recovery, point.inlet_recovery) {
+            (Some(a), Some(b)) => near(a, b, TrimRetry::INLET_RECOVERY),
+            (a, b) => a == b,
+        };
+        self.age < TRIM_RETRY_INTERVAL
+            && reheat
+            && recovery
+            && near(failed.flight.mach, flight.mach, TrimRetry::MACH)
+            && near(
+                failed.flight.altitude_m,
+                flight.altitude_m,
+                TrimRetry::ALTITUDE,
+            )
+            && near(
+                failed.flight.temperature_offset_k,
+                flight.temperature_offset_k,
+                TrimRetry::TEMPERATURE_OFFSET,
+            )
+            && near(failed.tt4_k, point.tt4_k, TrimRetry::BURNER_TEMPERATURE)
+    }
+}
 
 /// The inputs of one communication step.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -207,6 +282,8 @@ struct TurbofanState {
     /// Reheat manifold fill, 0 empty to 1 full (lit).
     afterburner_fill: f64,
     lever: LeverLimit,
+    /// The last trim that failed, until a solve succeeds or the turbofan is re-trimmed.
+    failed_trim: Option<FailedTrim>,
 }
 
 /// The valve's step: its position and whether the ramjet burns.
@@ -311,8 +388,9 @@ impl TurbofanState {
         }
     }
 
-    /// The next sub-step re-trims the steady balance (start, relight).
+    /// The next sub-step re-trims the steady balance (start, relight), whatever failed before.
     fn retrim(&mut self) {
+        self.failed_trim = None;
         match &mut self.run {
             TurbofanRun::Running { transient, .. } | TurbofanRun::Holding { transient, .. } => {
                 *transient = None
@@ -324,7 +402,9 @@ impl TurbofanState {
     /// The turbofan at power lever `lever` (0..1, times the throttle and reheat demands)
     /// behind `inlet`: a step of the spool dynamics `transient` of `dt` (0: the current
     /// speeds), or a trim of the steady balance when there is no transient yet or its step
-    /// fails.
+    /// fails; a trim that would repeat the remembered failure ([`FailedTrim::repeated_at`])
+    /// gives its error at once. Errors come back as their text, the form they are reported
+    /// and remembered in.
     #[allow(clippy::too_many_arguments)]
     fn solve(
         &mut self,
@@ -335,24 +415,27 @@ impl TurbofanState {
         transient: &mut Option<Transient>,
         lever: f64,
         dt: f64,
-    ) -> Result<TurbofanFlow, TurbofanError> {
+    ) -> Result<TurbofanFlow, String> {
         let engine = &plant.turbofan;
+        let text = |error: TurbofanError| error.to_string();
         if flight.mach > TURBOFAN_MAX_MACH {
-            return Err(TurbofanError::OutOfRange(RangeError {
+            return Err(text(TurbofanError::OutOfRange(RangeError {
                 quantity: "flight Mach number of the turbofan",
                 value: flight.mach,
                 min: 0.0,
                 max: TURBOFAN_MAX_MACH,
-            }));
+            })));
         }
         let lit = self.afterburner_fill >= 1.0;
-        let mut point = engine.operating_point(
-            turbofan_flight(flight),
-            PowerSetting {
-                throttle: inputs.throttle * lever,
-                afterburner: if lit { inputs.afterburner * lever } else { 0.0 },
-            },
-        )?;
+        let mut point = engine
+            .operating_point(
+                turbofan_flight(flight),
+                PowerSetting {
+                    throttle: inputs.throttle * lever,
+                    afterburner: if lit { inputs.afterburner * lever } else { 0.0 },
+                },
+            )
+            .map_err(text)?;
         point.inlet_recovery = Some(inlet.total_pressure_recovery);
         let stepped = match transient.take() {
             Some(mut dynamics) => match dynamics.euler_step(engine, &point, dt) {
@@ -367,14 +450,29 @@ impl TurbofanState {
         let (cycle, dynamics) = match stepped {
             Some(solved) => solved,
             None => {
-                engine.solve_continued(&mut self.steady, &point)?;
-                let mut dynamics = engine.transient(&self.steady)?;
-                (dynamics.state(engine, &point)?, dynamics)
+                if let Some(failed) = &self.failed_trim {
+                    if failed.repeated_at(&point) {
+                        return Err(failed.error.clone());
+                    }
+                }
+                if let Err(error) = engine.solve_continued(&mut self.steady, &point) {
+                    let error = text(error);
+                    self.failed_trim = Some(FailedTrim {
+                        point,
+                        error: error.clone(),
+                        age: 0.0,
+                    });
+                    return Err(error);
+                }
+                let mut dynamics = engine.transient(&self.steady).map_err(text)?;
+                (dynamics.state(engine, &point).map_err(text)?, dynamics)
             }
         };
         let dynamics = transient.insert(dynamics);
-        let (flow, speeds) = turbofan_flow(engine, &mut self.steady, &cycle, &point, dynamics)?;
+        let (flow, speeds) =
+            turbofan_flow(engine, &mut self.steady, &cycle, &point, dynamics).map_err(text)?;
         self.speeds = speeds;
+        self.failed_trim = None;
         Ok(flow)
     }
 
@@ -402,6 +500,9 @@ impl TurbofanState {
         if valve == 0.0 {
             self.lever.floor = 0.0;
         }
+        if let Some(failed) = &mut self.failed_trim {
+            failed.age += dt;
+        }
         let (mut transient, last) = match std::mem::replace(&mut self.run, TurbofanRun::ShutDown) {
             TurbofanRun::Holding { transient, held } if valve > 0.0 => {
                 self.run = TurbofanRun::Holding { transient, held };
@@ -416,6 +517,8 @@ impl TurbofanState {
         let result = match self.solve(plant, inputs, flight, inlet, &mut transient, lever, dt) {
             Err(error) if lever < last_solved => {
                 self.lever.floor = last_solved;
+                // The lever it last ran at is tried whatever failed just below it.
+                self.failed_trim = None;
                 self.solve(
                     plant,
                     inputs,
@@ -474,6 +577,7 @@ impl TurbofanState {
         self.afterburner_fill = 0.0;
         // A relight re-trims from the design point's warm start.
         self.steady.clone_from(&plant.design_solver);
+        self.failed_trim = None;
     }
 }
 
@@ -495,6 +599,7 @@ impl EngineState {
                     last_solved: 1.0,
                     floor: 0.0,
                 },
+                failed_trim: None,
             },
             fuel: FuelController::new(plant),
             outputs: EngineOutputs::default(),
