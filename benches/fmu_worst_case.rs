@@ -52,14 +52,19 @@ struct PointRun {
     trim_us: f64,
     steps_us: Vec<f64>,
     warned_steps: usize,
-    /// The first message of the run that was not fmi2OK, if any.
+    /// The first warning or error of the run, if any.
     message: Option<String>,
     /// The step was refused (fmi2Discard or worse): the rest of the point was not run.
     refused: bool,
 }
 
 fn run_point(fmu: &fmi_importer::Fmu, point: Point) -> Option<PointRun> {
-    let instance = fmu.instantiate("worst case", false).expect("instantiate");
+    let instance = fmu.instantiate("worst case", true).expect("instantiate");
+    // Warnings are logged (the step still returns fmi2OK); nothing else is.
+    assert_eq!(
+        instance.set_debug_logging(true, &["logStatusWarning"]),
+        fmi_importer::OK
+    );
     let d = &fmu.description;
     let set = |name: &str, value: f64| {
         let vr = d.vr(name).expect(name);
@@ -92,12 +97,12 @@ fn run_point(fmu: &fmi_importer::Fmu, point: Point) -> Option<PointRun> {
         let status = instance.do_step(time, STEP);
         run.steps_us.push(start.elapsed().as_secs_f64() * 1e6);
         time += STEP;
-        if status != fmi_importer::OK && run.message.is_none() {
-            run.message = Some(instance.last_message());
-        }
-        if status == WARNING {
+        let messages = instance.messages();
+        if let Some(first) = messages.first() {
             run.warned_steps += 1;
-        } else if status > WARNING {
+            run.message.get_or_insert_with(|| first.message.clone());
+        }
+        if status > WARNING {
             run.refused = true;
             break;
         }
@@ -165,7 +170,7 @@ fn main() {
     let steps = runs.iter().map(|r| r.steps_us.len()).sum::<usize>();
     let warned = runs.iter().map(|r| r.warned_steps).sum::<usize>();
     println!(
-        "steps that warned (fmi2Warning): {warned} of {steps} ({:.1} %)",
+        "steps that logged a warning: {warned} of {steps} ({:.1} %)",
         100.0 * warned as f64 / steps as f64
     );
     let mut all: Vec<f64> = runs.iter().flat_map(|r| r.steps_us.clone()).collect();
