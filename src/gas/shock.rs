@@ -63,8 +63,19 @@ struct NormalJump {
     normal_velocity: f64,
 }
 
+/// How far below 1 a Mach number may be and still be taken as sonic (round-off of the
+/// station relations, which carry a few ulps).
+const SONIC_ROUND_OFF: f64 = 1e-12;
+
 /// Normal shock of a stream of total state `upstream` at Mach `mach` (>= 1).
 pub fn normal_shock(upstream: &FlowStation, mach: f64) -> GasResult<ShockSolution> {
+    // A Mach number that is 1 up to round-off (a sonic nozzle exit, flight at Mach 1 carried
+    // through the station relations) is the vanishing shock at Mach 1, not an error.
+    let mach = if mach < 1.0 && mach > 1.0 - SONIC_ROUND_OFF {
+        1.0
+    } else {
+        mach
+    };
     RangeError::check(
         "upstream Mach number of a normal shock",
         mach,
