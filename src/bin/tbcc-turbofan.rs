@@ -12,9 +12,9 @@ mod cli;
 
 use clap::{Args, Parser, Subcommand};
 use cli::within;
+use tbcc::resources;
 use tbcc::tbcc::mode::ModeSchedule;
 use tbcc::tbcc::plant::DEFAULT_DEFINITION_FILE;
-use tbcc::resources;
 use tbcc::turbofan::definition::{AltitudeKind, FlightCondition};
 use tbcc::turbofan::{EngineDefinition, OperatingPoint, PowerSetting, Turbofan};
 
@@ -276,6 +276,7 @@ fn combined(args: &CombinedArgs) -> CliResult<()> {
         scale: args.scale,
         inlet_design_mach: args.inlet_design_mach,
         resources: defaults.resources,
+        chemistry: defaults.chemistry,
     })
     .map_err(|e| e.to_string())?;
     let mode = args.mode;

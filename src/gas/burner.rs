@@ -18,9 +18,28 @@
 //! temperature for a given fuel flow is one T(h) inversion. Total pressure is carried
 //! through unchanged: apply the burner pressure loss with
 //! [`FlowStation::with_total_pressure`].
+//!
+//! With [`Chemistry::Equilibrium`] the same balance is written on absolute enthalpies
+//! (heats of formation included) with the products in chemical equilibrium at the exit
+//! total temperature and pressure (NASA RP-1311 HP problem, from the shared Jet-A
+//! [`EquilibriumTable`], docs/gas.md section 9):
+//!
+//! ```text
+//! (1 + f2) h_eq(Tt2, Pt, f2) = (1 + f1) h_eq(Tt1, Pt, f1)
+//!                              + (f2 - f1) (dHf_fuel + h_fuel - (1 - eta) LHV)
+//! ```
+//!
+//! The stream entering is taken at equilibrium at its total state; dHf_fuel is Jet-A(g)'s
+//! enthalpy of formation per kg, so the complete-combustion heat release is that of the
+//! equilibrium data, 43.35 MJ/kg (the frozen fuel's LHV only prices the unburnt part
+//! 1 - eta). The fuel-air ratio for a target exit temperature is found by regula falsi
+//! (Illinois) on f2 between f1 and stoichiometric; the exit temperature for a given fuel
+//! flow is the table's HP inverse. The exit station carries the frozen gas of f2 at that
+//! temperature for the elements downstream.
 
+use super::equilibrium::{EquilibriumError, EquilibriumFuel, EquilibriumTable};
 use super::error::{GasError, GasResult};
-use super::model::GasModel;
+use super::model::{Chemistry, GasModel};
 use super::station::FlowStation;
 use crate::error::RangeError;
 
@@ -75,6 +94,84 @@ impl Burner {
             + self.combustion_efficiency * model.fuel().lower_heating_value()
     }
 
+    /// Absolute enthalpy the fuel brings per kg in the equilibrium balance, J/kg.
+    fn equilibrium_fuel_enthalpy(&self, model: &GasModel) -> f64 {
+        EquilibriumFuel::JET_A.formation_enthalpy_per_kg() + self.fuel_sensible_enthalpy
+            - (1.0 - self.combustion_efficiency) * model.fuel().lower_heating_value()
+    }
+
+    /// Exit fuel-air ratio whose equilibrium products reach `exit_total_temperature`
+    /// (module notes); f1 when the inlet is already that hot, and an error naming the
+    /// target when stoichiometric fuel does not reach it.
+    fn equilibrium_exit_fuel_air_ratio(
+        &self,
+        model: &GasModel,
+        inlet: &FlowStation,
+        exit_total_temperature: f64,
+    ) -> GasResult<f64> {
+        let table = shared_table()?;
+        let pressure = inlet.total_pressure();
+        let inlet_far = inlet.fuel_air_ratio();
+        let inlet_enthalpy = (1.0 + inlet_far) * equilibrium_enthalpy(table, inlet)?;
+        let fuel_enthalpy = self.equilibrium_fuel_enthalpy(model);
+        // Per kg of air: what the reactants bring less the products' enthalpy at the
+        // target, rising with f (the heat release).
+        let residual = |f: f64| -> GasResult<f64> {
+            let products = table.state_tp(exit_total_temperature, pressure, f)?;
+            Ok(inlet_enthalpy + (f - inlet_far) * fuel_enthalpy - (1.0 + f) * products.enthalpy)
+        };
+        let stoichiometric = model
+            .stoichiometric_fuel_air_ratio()
+            .min(EquilibriumFuel::JET_A.stoichiometric_fuel_air_ratio());
+        let (mut low, mut high) = (inlet_far, stoichiometric);
+        let (mut r_low, mut r_high) = (residual(low)?, residual(high)?);
+        if r_low >= 0.0 {
+            // Already at or above the target: the caller's range check reports the fuel
+            // it would take out, estimated at the heating value.
+            return Ok(inlet_far - r_low / model.fuel().lower_heating_value());
+        }
+        if r_high < 0.0 {
+            return Err(GasError::OutOfRange(RangeError {
+                quantity: "burner exit total temperature (equilibrium), K",
+                value: exit_total_temperature,
+                min: inlet.total_temperature(),
+                max: table
+                    .state_hp(
+                        (inlet_enthalpy + (high - inlet_far) * fuel_enthalpy) / (1.0 + high),
+                        pressure,
+                        high,
+                    )?
+                    .temperature,
+            }));
+        }
+        // Illinois regula falsi: (1 + f) h_eq is piecewise linear in f on the table.
+        let mut side = 0;
+        for _ in 0..100 {
+            let f = (low * r_high - high * r_low) / (r_high - r_low);
+            let r = residual(f)?;
+            if r.abs() <= 1e-3 || high - low < 1e-14 {
+                return Ok(f);
+            }
+            if r < 0.0 {
+                (low, r_low) = (f, r);
+                if side == -1 {
+                    r_high *= 0.5;
+                }
+                side = -1;
+            } else {
+                (high, r_high) = (f, r);
+                if side == 1 {
+                    r_low *= 0.5;
+                }
+                side = 1;
+            }
+        }
+        Err(GasError::NoConvergence {
+            quantity: "equilibrium burner fuel-air ratio",
+            residual: r_low.abs().max(r_high.abs()),
+        })
+    }
+
     /// Exit state when `fuel_flow` (kg/s, >= 0) is burnt in the stream `inlet`, whose gas
     /// must come from `model` (air or its products).
     pub fn exit_for_fuel_flow(
@@ -102,6 +199,19 @@ impl Burner {
         let exit_far = inlet_far + fuel_flow / air_flow;
         let exit_gas = model.gas(exit_far)?;
         let exit_flow = inlet.mass_flow() + fuel_flow;
+        if model.chemistry() == Chemistry::Equilibrium {
+            let table = shared_table()?;
+            let exit_enthalpy = (inlet.mass_flow() * equilibrium_enthalpy(table, inlet)?
+                + fuel_flow * self.equilibrium_fuel_enthalpy(model))
+                / exit_flow;
+            let exit = table.state_hp(exit_enthalpy, inlet.total_pressure(), exit_far)?;
+            return FlowStation::from_total_temperature(
+                exit_gas,
+                exit_flow,
+                inlet.total_pressure(),
+                exit.temperature,
+            );
+        }
         let exit_enthalpy = (inlet.mass_flow() * inlet.total_enthalpy()
             + fuel_flow * self.fuel_energy(model))
             / exit_flow;
@@ -126,11 +236,18 @@ impl Burner {
             f64::MIN_POSITIVE,
             f64::MAX,
         )?;
-        let (h_air, k) = model.enthalpy_per_kg_air(exit_total_temperature)?;
-        let energy = self.fuel_energy(model);
-        // Per kg of air: h_air + f2 k = (1 + f1) h1 + (f2 - f1) energy.
-        let exit_far = ((1.0 + inlet_far) * inlet.total_enthalpy() - inlet_far * energy - h_air)
-            / (k - energy);
+        let exit_far = match model.chemistry() {
+            Chemistry::Frozen => {
+                let (h_air, k) = model.enthalpy_per_kg_air(exit_total_temperature)?;
+                let energy = self.fuel_energy(model);
+                // Per kg of air: h_air + f2 k = (1 + f1) h1 + (f2 - f1) energy.
+                ((1.0 + inlet_far) * inlet.total_enthalpy() - inlet_far * energy - h_air)
+                    / (k - energy)
+            }
+            Chemistry::Equilibrium => {
+                self.equilibrium_exit_fuel_air_ratio(model, inlet, exit_total_temperature)?
+            }
+        };
         RangeError::check(
             "fuel-air ratio for the exit temperature",
             exit_far,
@@ -146,4 +263,26 @@ impl Burner {
         )?;
         Ok(BurnerSolution { fuel_flow, exit })
     }
+}
+
+/// The shared Jet-A equilibrium table.
+fn shared_table() -> GasResult<&'static EquilibriumTable> {
+    EquilibriumTable::jet_a().map_err(|e| match e {
+        EquilibriumError::OutOfRange(range) => GasError::OutOfRange(range),
+        EquilibriumError::NotConverged { iterations } => GasError::NoConvergence {
+            quantity: "equilibrium table",
+            residual: iterations as f64,
+        },
+    })
+}
+
+/// Absolute enthalpy of the stream `station` at equilibrium at its total state, J/kg.
+fn equilibrium_enthalpy(table: &EquilibriumTable, station: &FlowStation) -> GasResult<f64> {
+    Ok(table
+        .state_tp(
+            station.total_temperature(),
+            station.total_pressure(),
+            station.fuel_air_ratio(),
+        )?
+        .enthalpy)
 }

@@ -34,7 +34,7 @@ pub mod thermo;
 pub use burner::{Burner, BurnerSolution};
 pub use duct::DuctExit;
 pub use error::{GasError, GasResult};
-pub use model::{Fuel, GasModel};
+pub use model::{Chemistry, Fuel, GasModel};
 pub use nozzle::{Nozzle, NozzleRegime, NozzleSolution};
 pub use shock::{MaxDeflection, ShockSolution};
 pub use station::{FlowBranch, FlowStation, StaticState};

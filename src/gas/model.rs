@@ -14,11 +14,37 @@
 //! lower heating value of 43.2 MJ/kg, the typical value of the CRC *Handbook of
 //! Aviation Fuel Properties* (CRC Report 635, 2004; ASTM D1655 requires at least
 //! 42.8 MJ/kg).
+//!
+//! [`Chemistry`] selects the burners' chemistry: these frozen products (the default) or
+//! chemical equilibrium at the burner exit ([`super::burner`]).
 
 use super::error::{GasError, GasResult};
 use super::species::{dry_air_mole_fractions, CARBON_MOLAR_MASS, HYDROGEN_MOLAR_MASS};
 use super::thermo::Gas;
 use crate::error::RangeError;
+use serde::{Deserialize, Serialize};
+
+/// Which chemistry the burners of a [`GasModel`] use.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Chemistry {
+    /// Frozen complete lean-combustion products (this module), heat release from the
+    /// fuel's lower heating value: fast, and the default.
+    #[default]
+    Frozen,
+    /// Chemical equilibrium at the burner exit (`gas::equilibrium`, NASA CEA's method,
+    /// tabulated): the exit temperature is that of the equilibrium products, with the
+    /// heat release from the absolute enthalpies of air, fuel (Jet-A(g) of the NASA
+    /// Glenn data, 43.35 MJ/kg) and products. See [`super::burner`].
+    Equilibrium,
+}
+
+impl Chemistry {
+    /// True for [`Chemistry::Frozen`] (the default, left out of written definitions).
+    pub fn is_frozen(&self) -> bool {
+        *self == Chemistry::Frozen
+    }
+}
 
 /// A hydrocarbon fuel CH_y described by its hydrogen-to-carbon molar ratio y and its
 /// lower heating value (water as vapour, at 298.15 K).
@@ -93,6 +119,7 @@ pub struct GasModel {
     stoichiometric_products: Gas,
     fuel: Fuel,
     stoichiometric_fuel_air_ratio: f64,
+    chemistry: Chemistry,
 }
 
 impl GasModel {
@@ -116,6 +143,7 @@ impl GasModel {
             stoichiometric_products: Gas::from_moles(&products, stoichiometric_fuel_air_ratio),
             fuel,
             stoichiometric_fuel_air_ratio,
+            chemistry: Chemistry::Frozen,
         }
     }
 
@@ -132,6 +160,7 @@ impl GasModel {
             stoichiometric_products: gas,
             fuel,
             stoichiometric_fuel_air_ratio: fuel.stoichiometric_fuel_air_ratio(),
+            chemistry: Chemistry::Frozen,
         })
     }
 
@@ -143,7 +172,18 @@ impl GasModel {
             stoichiometric_products: gas,
             fuel: Fuel::JET_A,
             stoichiometric_fuel_air_ratio: Fuel::JET_A.stoichiometric_fuel_air_ratio(),
+            chemistry: Chemistry::Frozen,
         }
+    }
+
+    /// The same working fluid with its burners on `chemistry`.
+    pub fn with_chemistry(self, chemistry: Chemistry) -> GasModel {
+        GasModel { chemistry, ..self }
+    }
+
+    /// The chemistry of the burners.
+    pub fn chemistry(&self) -> Chemistry {
+        self.chemistry
     }
 
     /// The gas of fuel-air ratio `fuel_air_ratio` (kg fuel per kg air, 0 = air).

@@ -23,7 +23,7 @@ use std::sync::{Arc, Mutex, OnceLock};
 use super::engine::turbofan_flight;
 use super::TbccError;
 use crate::flight::FlightState;
-use crate::gas::GasModel;
+use crate::gas::{Chemistry, GasModel};
 use crate::inlet::{EngineDemand, Inlet, InletParameters};
 use crate::installation::ramjet_mode::size_ramjet_and_nozzle;
 use crate::installation::{
@@ -56,6 +56,9 @@ pub struct PlantParameters {
     pub scale: f64,
     /// Design (shock-on-lip) Mach number of the inlet.
     pub inlet_design_mach: f64,
+    /// Chemistry of every burner (turbofan, afterburner, ramjet); replaces the
+    /// definition's.
+    pub chemistry: Chemistry,
 }
 
 /// The engine definition the FMU and the tools use unless told otherwise.
@@ -70,6 +73,7 @@ impl PlantParameters {
             definition_file: DEFAULT_DEFINITION_FILE.into(),
             scale: 1.0,
             inlet_design_mach: InletParameters::default().design_mach,
+            chemistry: Chemistry::Frozen,
         }
     }
 }
@@ -91,13 +95,14 @@ impl Plant {
     /// The plant of `parameters`, built on first use and shared afterwards (building
     /// designs the turbofan and solves the sizing point: milliseconds, not microseconds).
     pub fn shared(parameters: &PlantParameters) -> Result<Arc<Plant>, TbccError> {
-        type Cache = Mutex<HashMap<(PathBuf, String, u64, u64), Arc<Plant>>>;
+        type Cache = Mutex<HashMap<(PathBuf, String, u64, u64, Chemistry), Arc<Plant>>>;
         static CACHE: OnceLock<Cache> = OnceLock::new();
         let key = (
             parameters.resources.clone(),
             parameters.definition_file.clone(),
             parameters.scale.to_bits(),
             parameters.inlet_design_mach.to_bits(),
+            parameters.chemistry,
         );
         let cache = CACHE.get_or_init(Cache::default);
         if let Some(plant) = cache.lock().unwrap_or_else(|e| e.into_inner()).get(&key) {
@@ -113,16 +118,17 @@ impl Plant {
 
     /// Builds and sizes the plant (module notes).
     pub fn build(parameters: &PlantParameters) -> Result<Plant, TbccError> {
-        let definition = scaled_definition(
+        let mut definition = scaled_definition(
             &parameters
                 .resources
                 .join("engines")
                 .join(&parameters.definition_file),
             parameters.scale,
         )?;
+        definition.fuel.chemistry = parameters.chemistry;
         let turbofan = Turbofan::design_with_resources(definition, &parameters.resources)?;
         let design_solver = turbofan.off_design_solver();
-        let gas_model = GasModel::thermally_perfect_jet_a();
+        let gas_model = GasModel::thermally_perfect_jet_a().with_chemistry(parameters.chemistry);
         let unit_inlet = Inlet::new(
             gas_model,
             InletParameters {

@@ -16,6 +16,7 @@ use serde::{Deserialize, Serialize};
 use super::error::TurbofanError;
 use super::map::Interpolation;
 use super::unknowns::SpoolPair;
+use crate::gas::Chemistry;
 
 /// How an altitude is measured.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -73,6 +74,10 @@ pub struct FuelDefinition {
     /// Fuel sensible enthalpy above 298.15 K as delivered, J/kg (pyCycle's JANAF
     /// convention: minus the heat of formation).
     pub sensible_enthalpy_j_kg: f64,
+    /// Burner chemistry: `"frozen"` (the default when absent) or `"equilibrium"`
+    /// ([`crate::gas::Chemistry`]).
+    #[serde(default, skip_serializing_if = "Chemistry::is_frozen")]
+    pub chemistry: Chemistry,
 }
 
 /// Inlet.

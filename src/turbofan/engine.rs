@@ -449,7 +449,7 @@ impl Turbofan {
             definition.fuel.hydrogen_carbon_ratio,
             definition.fuel.lower_heating_value_j_kg,
         )?;
-        let model = GasModel::thermally_perfect(fuel);
+        let model = GasModel::thermally_perfect(fuel).with_chemistry(definition.fuel.chemistry);
         let elements = Elements::new(&definition)?;
         let tt4 = definition.design_tt4()?;
         let (free_stream, ram_recovery) =

@@ -17,6 +17,7 @@ use fmi_export::{
 };
 use serde::{Deserialize, Serialize};
 use tbcc::flight::FlightState;
+use tbcc::gas::Chemistry;
 use tbcc::resources;
 use tbcc::tbcc::mode::{ModeCommand, ModeSchedule};
 use tbcc::tbcc::{EngineInputs, EngineState, Plant, PlantParameters, StepNotes, TbccError};
@@ -46,6 +47,7 @@ fmi_export::variable_table! {
         InletDesignMach => Variable::real("inlet.designMach", "Design (shock-on-lip) Mach number of the five-shock inlet").parameter(4.0).range(3.0, 5.0).unit("1"),
         EngineCount => Variable::integer("engine.count", "Number of identical engines the outputs are for").parameter(1).range(1.0, 16.0),
         EngineScale => Variable::real("engine.scale", "Size of one engine relative to the engine definition (airflow and thrust scale with it)").parameter(1.0).range(0.1, 20.0).unit("1"),
+        GasChemistry => Variable::integer("gas.chemistry", "Burner chemistry of the turbofan's burner and afterburner and the ramjet combustor: 0 frozen complete-combustion products (fast), 1 chemical equilibrium (NASA CEA method, tabulated; built on first use, about 1 s)").parameter(0).range(0.0, 1.0),
         EngineDefinition => Variable::string("engine.definition", "Turbofan definition file in the FMU's resources/engines/").parameter(tbcc::tbcc::plant::DEFAULT_DEFINITION_FILE),
         SolverSubStep => Variable::real("solver.subStep", "Longest internal sub-step of the engine dynamics; a communication step holds at most 1000 of them (fmi2DoStep refuses a longer step with fmi2Error)").parameter(0.02).range(1.0e-4, 0.1).unit("s"),
         ThrustInstalled => Variable::real("thrust.installed", "Installed thrust: net thrust minus the installation drags (negative when they exceed it)").output().unit("N").display_unit("kN"),
@@ -143,6 +145,15 @@ impl TbccEngine {
             definition_file: definition_file.to_owned(),
             scale: values.real(Var::EngineScale),
             inlet_design_mach: values.real(Var::InletDesignMach),
+            chemistry: match values.integer(Var::GasChemistry) {
+                0 => Chemistry::Frozen,
+                1 => Chemistry::Equilibrium,
+                other => {
+                    return Err(ModelError::error(format!(
+                        "gas.chemistry = {other} is not allowed: 0 frozen or 1 equilibrium"
+                    )))
+                }
+            },
         })
     }
 

@@ -17,6 +17,7 @@
 //! to 3000 K and 1 K to 4000 K, cp_eq within 0.3 %, gamma_s within 0.1 %.
 
 use std::cmp::Ordering::Greater;
+use std::sync::OnceLock;
 
 use super::reactants::{EquilibriumFuel, Reactants};
 use super::{equilibrate_tp, EquilibriumError, EquilibriumState};
@@ -143,6 +144,17 @@ impl EquilibriumTable {
             }
         }
         Ok(Self { grid, nodes })
+    }
+
+    /// The table of Jet-A ([`EquilibriumFuel::JET_A`]) on the default grid, built on
+    /// first use (0.4-1.5 s) and shared by every caller afterwards.
+    pub fn jet_a() -> Result<&'static EquilibriumTable, EquilibriumError> {
+        static TABLE: OnceLock<Result<EquilibriumTable, EquilibriumError>> = OnceLock::new();
+        let fuel = EquilibriumFuel::JET_A;
+        TABLE
+            .get_or_init(|| EquilibriumTable::new(&fuel, TableGrid::default_for(&fuel)))
+            .as_ref()
+            .map_err(|e| *e)
     }
 
     /// The grid.
