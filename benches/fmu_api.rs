@@ -1,5 +1,6 @@
 //! Cost of the packed FMUs through the C API, loaded with libloading as an importer loads
-//! them: fmi2DoStep at a 10 ms communication step in each mode and in the transition,
+//! them: fmi2DoStep at a 10 ms communication step in each mode and in the transition, with
+//! frozen and with equilibrium burner chemistry (gas.chemistry 0 and 1),
 //! fmi2Instantiate, fmi2GetFMUstate/fmi2SetFMUstate, the FMU file size and the resident
 //! memory of 1 and 100 instances. Each timing is the median of repeated runs with the spread
 //! (min to max of the runs). Build the FMUs first: `cargo run --release -p fmu -- --no-run`.
@@ -102,39 +103,50 @@ fn main() {
         ),
     ];
     let mode = fmu.description.vr("mode.current").expect("mode.current");
-    for (label, inputs, settle) in scenarios {
-        let instance = fmu.instantiate("bench", false).expect("instantiate");
-        apply(&instance, inputs);
-        instance.initialize(0.0, None).expect("initialize");
-        let mut t = 0.0;
-        while t < settle - 1e-9 {
-            assert!(
-                instance.do_step(t, STEP) <= WARNING,
-                "{}",
-                instance.last_message()
+    let chemistry = fmu.description.vr("gas.chemistry").ok();
+    let chemistries: &[(i32, &str)] = match chemistry {
+        Some(_) => &[(0, "frozen"), (1, "equilibrium")],
+        None => &[(0, "frozen")],
+    };
+    for &(chemistry_value, chemistry_name) in chemistries {
+        for (label, inputs, settle) in scenarios {
+            let label = format!("{label}, {chemistry_name}");
+            let instance = fmu.instantiate("bench", false).expect("instantiate");
+            apply(&instance, inputs);
+            if let Some(vr) = chemistry {
+                assert_eq!(instance.set_integer(&[vr], &[chemistry_value]), OK);
+            }
+            instance.initialize(0.0, None).expect("initialize");
+            let mut t = 0.0;
+            while t < settle - 1e-9 {
+                assert!(
+                    instance.do_step(t, STEP) <= WARNING,
+                    "{}",
+                    instance.last_message()
+                );
+                t += STEP;
+            }
+            let mut start: FmuState = std::ptr::null_mut();
+            assert_eq!(instance.get_state(&mut start), OK);
+            let steps = 500;
+            measure(
+                &format!("fmi2DoStep 10 ms + fmi2GetReal, {label}"),
+                steps,
+                || {
+                    assert_eq!(instance.set_state(start), OK);
+                    let mut time = t;
+                    for _ in 0..steps {
+                        let status = instance.do_step(time, STEP);
+                        assert!(status <= WARNING, "{}", instance.last_message());
+                        instance.get_real(&outputs).expect("outputs");
+                        time += STEP;
+                    }
+                },
             );
-            t += STEP;
+            let modes = instance.get_integer(&[mode]).expect("mode");
+            println!("{:<58} mode.current at the end: {}", "", modes[0]);
+            instance.free_state(&mut start);
         }
-        let mut start: FmuState = std::ptr::null_mut();
-        assert_eq!(instance.get_state(&mut start), OK);
-        let steps = 500;
-        measure(
-            &format!("fmi2DoStep 10 ms + fmi2GetReal, {label}"),
-            steps,
-            || {
-                assert_eq!(instance.set_state(start), OK);
-                let mut time = t;
-                for _ in 0..steps {
-                    let status = instance.do_step(time, STEP);
-                    assert!(status <= WARNING, "{}", instance.last_message());
-                    instance.get_real(&outputs).expect("outputs");
-                    time += STEP;
-                }
-            },
-        );
-        let modes = instance.get_integer(&[mode]).expect("mode");
-        println!("{:<58} mode.current at the end: {}", "", modes[0]);
-        instance.free_state(&mut start);
     }
 
     measure("fmi2Instantiate + fmi2FreeInstance", 100, || {

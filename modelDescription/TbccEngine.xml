@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TbccEngine" guid="{d4879a98-e990-df85-08bc-6c65f6de7a7d}" description="Turbine-based combined-cycle engine (parallel turbofan and ramjet sharing a mixed-compression inlet and a nozzle): installed performance for vehicle trajectory simulation" version="0.1.0" generationTool="tbcc FMI export layer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TbccEngine" guid="{964bc57d-c495-4671-0243-6c83b4da5667}" description="Turbine-based combined-cycle engine (parallel turbofan and ramjet sharing a mixed-compression inlet and a nozzle): installed performance for vehicle trajectory simulation" version="0.1.0" generationTool="tbcc FMI export layer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TbccEngine" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -145,116 +145,116 @@
     <ScalarVariable name="engine.scale" valueReference="21" description="Size of one engine relative to the engine definition (airflow and thrust scale with it)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.1" max="20.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="gas.chemistry" valueReference="22" description="Burner chemistry of the turbofan's burner and afterburner and the ramjet combustor: 0 frozen complete-combustion products (fast), 1 chemical equilibrium (NASA CEA method, tabulated; built on first use, about 1 s)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1" start="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="engine.definition" valueReference="23" description="Turbofan definition file in the FMU's resources/engines/" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.definition" valueReference="22" description="Turbofan definition file in the FMU's resources/engines/" causality="parameter" variability="fixed" initial="exact">
       <String start="pycycle_mixedflow.json"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.subStep" valueReference="24" description="Longest internal sub-step of the engine dynamics; a communication step holds at most 1000 of them (fmi2DoStep refuses a longer step with fmi2Error)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.subStep" valueReference="23" description="Longest internal sub-step of the engine dynamics; a communication step holds at most 1000 of them (fmi2DoStep refuses a longer step with fmi2Error)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0001" max="0.1" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="thrust.installed" valueReference="25" description="Installed thrust: net thrust minus the installation drags (negative when they exceed it)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="thrust.installed" valueReference="24" description="Installed thrust: net thrust minus the installation drags (negative when they exceed it)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="thrust.net" valueReference="26" description="Net thrust: gross thrust minus the ram drag of the engines' air" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="thrust.net" valueReference="25" description="Net thrust: gross thrust minus the ram drag of the engines' air" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="thrust.gross" valueReference="27" description="Gross thrust of the shared nozzle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="thrust.gross" valueReference="26" description="Gross thrust of the shared nozzle" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="drag.spillage" valueReference="28" description="Spillage (additive) drag with cowl-lip suction" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drag.spillage" valueReference="27" description="Spillage (additive) drag with cowl-lip suction" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="drag.bleed" valueReference="29" description="Boundary-layer bleed drag" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drag.bleed" valueReference="28" description="Boundary-layer bleed drag" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="drag.bypass" valueReference="30" description="Bypass-door drag of the air neither engine takes" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drag.bypass" valueReference="29" description="Bypass-door drag of the air neither engine takes" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="drag.base" valueReference="31" description="Nozzle base (boattail) drag" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drag.base" valueReference="30" description="Nozzle base (boattail) drag" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="drag.total" valueReference="32" description="Total installation drag" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drag.total" valueReference="31" description="Total installation drag" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="airflow.captured" valueReference="33" description="Air entering the cowl" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="airflow.captured" valueReference="32" description="Air entering the cowl" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="airflow.turbofan" valueReference="34" description="Air through the turbofan" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="airflow.turbofan" valueReference="33" description="Air through the turbofan" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="airflow.ramjet" valueReference="35" description="Air through the ramjet" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="airflow.ramjet" valueReference="34" description="Air through the ramjet" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="airflow.spilled" valueReference="36" description="Air spilled ahead of the cowl lip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="airflow.spilled" valueReference="35" description="Air spilled ahead of the cowl lip" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="airflow.bleed" valueReference="37" description="Boundary-layer bleed air" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="airflow.bleed" valueReference="36" description="Boundary-layer bleed air" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="airflow.bypass" valueReference="38" description="Air dumped by the bypass doors" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="airflow.bypass" valueReference="37" description="Air dumped by the bypass doors" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="fuel.massFlow" valueReference="39" description="Total fuel flow" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="fuel.massFlow" valueReference="38" description="Total fuel flow" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="fuel.turbofan" valueReference="40" description="Turbofan fuel flow (main burner and afterburner)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="fuel.turbofan" valueReference="39" description="Turbofan fuel flow (main burner and afterburner)" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="fuel.ramjet" valueReference="41" description="Ramjet fuel flow" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="fuel.ramjet" valueReference="40" description="Ramjet fuel flow" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="performance.sfcInstalled" valueReference="42" description="Installed specific fuel consumption 3600 Wf / F_installed (0 unless the installed thrust is positive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="performance.sfcInstalled" valueReference="41" description="Installed specific fuel consumption 3600 Wf / F_installed (0 unless the installed thrust is positive)" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/(N.h)"/>
     </ScalarVariable>
-    <ScalarVariable name="performance.ispInstalled" valueReference="43" description="Installed specific impulse F_installed / (Wf g0) (0 unless thrust is positive and fuel flows)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="performance.ispInstalled" valueReference="42" description="Installed specific impulse F_installed / (Wf g0) (0 unless thrust is positive and fuel flows)" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="inlet.recovery" valueReference="44" description="Total-pressure recovery Pt2/Pt0: shock system times subsonic diffuser" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inlet.recovery" valueReference="43" description="Total-pressure recovery Pt2/Pt0: shock system times subsonic diffuser" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="inlet.shockRecovery" valueReference="45" description="Total-pressure recovery of the shock system alone" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inlet.shockRecovery" valueReference="44" description="Total-pressure recovery of the shock system alone" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="inlet.Tt2" valueReference="46" description="Engine-face total temperature (station 2)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inlet.Tt2" valueReference="45" description="Engine-face total temperature (station 2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="K" displayUnit="degC"/>
     </ScalarVariable>
-    <ScalarVariable name="inlet.Pt2" valueReference="47" description="Engine-face total pressure (station 2)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inlet.Pt2" valueReference="46" description="Engine-face total pressure (station 2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="kPa"/>
     </ScalarVariable>
-    <ScalarVariable name="inlet.massFlowRatio" valueReference="48" description="Captured air over the free-stream flow through the capture area (0 at Mach 0)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inlet.massFlowRatio" valueReference="47" description="Captured air over the free-stream flow through the capture area (0 at Mach 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="inlet.unstarted" valueReference="49" description="The mixed-compression inlet is unstarted (the demand cannot be held with a started inlet)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="inlet.unstarted" valueReference="48" description="The mixed-compression inlet is unstarted (the demand cannot be held with a started inlet)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="turbofan.N1" valueReference="50" description="Low-pressure spool speed, percent of design" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="turbofan.N1" valueReference="49" description="Low-pressure spool speed, percent of design" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="turbofan.N2" valueReference="51" description="High-pressure spool speed, percent of design" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="turbofan.N2" valueReference="50" description="High-pressure spool speed, percent of design" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="turbofan.Tt4" valueReference="52" description="Turbofan burner exit total temperature (free-stream total temperature when shut down)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="turbofan.Tt4" valueReference="51" description="Turbofan burner exit total temperature (free-stream total temperature when shut down)" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="turbofan.surgeMargin" valueReference="53" description="Smallest constant-speed surge margin of fan, LPC and HPC (0 when not running)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="turbofan.surgeMargin" valueReference="52" description="Smallest constant-speed surge margin of fan, LPC and HPC (0 when not running)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="ramjet.Tt4" valueReference="54" description="Ramjet combustor exit total temperature (free-stream total temperature when unlit)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ramjet.Tt4" valueReference="53" description="Ramjet combustor exit total temperature (free-stream total temperature when unlit)" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="ramjet.equivalenceRatio" valueReference="55" description="Ramjet equivalence ratio (0 when unlit)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ramjet.equivalenceRatio" valueReference="54" description="Ramjet equivalence ratio (0 when unlit)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="mode.current" valueReference="56" description="0 turbofan, 1 transition, 2 ramjet, 3 shut down" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="mode.current" valueReference="55" description="0 turbofan, 1 transition, 2 ramjet, 3 shut down" causality="output" variability="discrete" initial="calculated">
       <Integer min="0" max="3"/>
     </ScalarVariable>
-    <ScalarVariable name="transition.fraction" valueReference="57" description="Progress of the transition: air-valve position from the turbofan (0) to the ramjet (1) side" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="transition.fraction" valueReference="56" description="Progress of the transition: air-valve position from the turbofan (0) to the ramjet (1) side" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="0.0" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="limits.overTemperature" valueReference="58" description="The running turbofan's fan-face temperature is above limits.Tt2Max or its Tt4 above the definition's limit" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="limits.overTemperature" valueReference="57" description="The running turbofan's fan-face temperature is above limits.Tt2Max or its Tt4 above the definition's limit" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="gas.chemistry" valueReference="58" description="Burner chemistry of the turbofan's burner and afterburner and the ramjet combustor: 0 frozen complete-combustion products (fast), 1 chemical equilibrium (NASA CEA method, tabulated; built on first use, about 1 s)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -266,6 +266,7 @@
       <Unknown index="8" dependencies="1 2 3"/>
       <Unknown index="9" dependencies="1 2 3"/>
       <Unknown index="10" dependencies="1 2 3"/>
+      <Unknown index="25" dependencies="1 2 3 11 12 13"/>
       <Unknown index="26" dependencies="1 2 3 11 12 13"/>
       <Unknown index="27" dependencies="1 2 3 11 12 13"/>
       <Unknown index="28" dependencies="1 2 3 11 12 13"/>
@@ -299,7 +300,6 @@
       <Unknown index="56" dependencies="1 2 3 11 12 13"/>
       <Unknown index="57" dependencies="1 2 3 11 12 13"/>
       <Unknown index="58" dependencies="1 2 3 11 12 13"/>
-      <Unknown index="59" dependencies="1 2 3 11 12 13"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="4" dependencies="2 3"/>
@@ -309,40 +309,40 @@
       <Unknown index="8" dependencies="1 2 3"/>
       <Unknown index="9" dependencies="1 2 3"/>
       <Unknown index="10" dependencies="1 2 3"/>
-      <Unknown index="26" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="27" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="28" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="29" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="30" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="31" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="32" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="33" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="34" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="35" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="36" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="37" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="38" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="39" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="40" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="41" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="42" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="43" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="44" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="45" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="46" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="47" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="48" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="49" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="50" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="51" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="52" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="53" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="54" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="55" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="56" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="57" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="58" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="59" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="25" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="26" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="27" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="28" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="29" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="30" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="31" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="32" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="33" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="34" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="35" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="36" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="37" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="38" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="39" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="40" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="41" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="42" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="43" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="44" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="45" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="46" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="47" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="48" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="49" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="50" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="51" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="52" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="53" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="54" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="55" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="56" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="57" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="58" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

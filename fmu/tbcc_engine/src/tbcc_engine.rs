@@ -47,7 +47,6 @@ fmi_export::variable_table! {
         InletDesignMach => Variable::real("inlet.designMach", "Design (shock-on-lip) Mach number of the five-shock inlet").parameter(4.0).range(3.0, 5.0).unit("1"),
         EngineCount => Variable::integer("engine.count", "Number of identical engines the outputs are for").parameter(1).range(1.0, 16.0),
         EngineScale => Variable::real("engine.scale", "Size of one engine relative to the engine definition (airflow and thrust scale with it)").parameter(1.0).range(0.1, 20.0).unit("1"),
-        GasChemistry => Variable::integer("gas.chemistry", "Burner chemistry of the turbofan's burner and afterburner and the ramjet combustor: 0 frozen complete-combustion products (fast), 1 chemical equilibrium (NASA CEA method, tabulated; built on first use, about 1 s)").parameter(0).range(0.0, 1.0),
         EngineDefinition => Variable::string("engine.definition", "Turbofan definition file in the FMU's resources/engines/").parameter(tbcc::tbcc::plant::DEFAULT_DEFINITION_FILE),
         SolverSubStep => Variable::real("solver.subStep", "Longest internal sub-step of the engine dynamics; a communication step holds at most 1000 of them (fmi2DoStep refuses a longer step with fmi2Error)").parameter(0.02).range(1.0e-4, 0.1).unit("s"),
         ThrustInstalled => Variable::real("thrust.installed", "Installed thrust: net thrust minus the installation drags (negative when they exceed it)").output().unit("N").display_unit("kN"),
@@ -84,6 +83,7 @@ fmi_export::variable_table! {
         ModeCurrent => Variable::integer("mode.current", "0 turbofan, 1 transition, 2 ramjet, 3 shut down").output().range(0.0, 3.0),
         TransitionFraction => Variable::real("transition.fraction", "Progress of the transition: air-valve position from the turbofan (0) to the ramjet (1) side").output().range(0.0, 1.0).unit("1"),
         LimitsOverTemperature => Variable::boolean("limits.overTemperature", "The running turbofan's fan-face temperature is above limits.Tt2Max or its Tt4 above the definition's limit").output(),
+        GasChemistry => Variable::integer("gas.chemistry", "Burner chemistry of the turbofan's burner and afterburner and the ramjet combustor: 0 frozen complete-combustion products (fast), 1 chemical equilibrium (NASA CEA method, tabulated; built on first use, about 1 s)").parameter(0).range(0.0, 1.0),
     }
 }
 
