@@ -227,7 +227,10 @@ fn help_is_generated_for_every_subcommand() {
 #[test]
 fn engine_is_a_path_or_a_resource_name_in_every_subcommand() {
     let name = "pycycle_mixedflow.json";
-    let path = format!("{}/resources/engines/{name}", env!("CARGO_MANIFEST_DIR"));
+    let path = format!(
+        "{}/resources/engines/{name}",
+        env!("CARGO_MANIFEST_DIR")
+    );
     let point = |engine: &str| {
         let out = tool(&[
             "point",
