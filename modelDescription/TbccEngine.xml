@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TbccEngine" guid="{4037ef06-b0b1-9082-8866-d3994814b7d1}" description="Turbine-based combined-cycle engine (parallel turbofan and ramjet sharing a mixed-compression inlet and a nozzle): installed performance for vehicle trajectory simulation" version="0.1.0" generationTool="tbcc FMI export layer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TbccEngine" guid="{964bc57d-c495-4671-0243-6c83b4da5667}" description="Turbine-based combined-cycle engine (parallel turbofan and ramjet sharing a mixed-compression inlet and a nozzle): installed performance for vehicle trajectory simulation" version="0.1.0" generationTool="tbcc FMI export layer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TbccEngine" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -253,6 +253,9 @@
     <ScalarVariable name="limits.overTemperature" valueReference="57" description="The running turbofan's fan-face temperature is above limits.Tt2Max or its Tt4 above the definition's limit" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
+    <ScalarVariable name="gas.chemistry" valueReference="58" description="Burner chemistry of the turbofan's burner and afterburner and the ramjet combustor: 0 frozen complete-combustion products (fast), 1 chemical equilibrium (NASA CEA method, tabulated; built on first use, about 1 s)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -306,40 +309,40 @@
       <Unknown index="8" dependencies="1 2 3"/>
       <Unknown index="9" dependencies="1 2 3"/>
       <Unknown index="10" dependencies="1 2 3"/>
-      <Unknown index="25" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="26" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="27" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="28" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="29" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="30" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="31" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="32" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="33" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="34" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="35" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="36" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="37" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="38" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="39" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="40" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="41" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="42" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="43" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="44" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="45" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="46" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="47" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="48" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="49" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="50" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="51" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="52" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="53" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="54" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="55" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="56" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="57" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
-      <Unknown index="58" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24"/>
+      <Unknown index="25" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="26" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="27" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="28" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="29" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="30" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="31" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="32" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="33" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="34" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="35" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="36" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="37" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="38" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="39" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="40" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="41" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="42" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="43" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="44" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="45" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="46" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="47" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="48" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="49" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="50" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="51" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="52" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="53" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="54" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="55" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="56" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="57" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="58" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

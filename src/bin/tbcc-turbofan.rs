@@ -276,6 +276,7 @@ fn combined(args: &CombinedArgs) -> CliResult<()> {
         scale: args.scale,
         inlet_design_mach: args.inlet_design_mach,
         resources: defaults.resources,
+        chemistry: defaults.chemistry,
     })
     .map_err(|e| e.to_string())?;
     let mode = args.mode;

@@ -17,6 +17,7 @@ use fmi_export::{
 };
 use serde::{Deserialize, Serialize};
 use tbcc::flight::FlightState;
+use tbcc::gas::Chemistry;
 use tbcc::resources;
 use tbcc::tbcc::mode::{ModeCommand, ModeSchedule};
 use tbcc::tbcc::{EngineInputs, EngineState, Plant, PlantParameters, StepNotes, TbccError};
@@ -82,6 +83,7 @@ fmi_export::variable_table! {
         ModeCurrent => Variable::integer("mode.current", "0 turbofan, 1 transition, 2 ramjet, 3 shut down").output().range(0.0, 3.0),
         TransitionFraction => Variable::real("transition.fraction", "Progress of the transition: air-valve position from the turbofan (0) to the ramjet (1) side").output().range(0.0, 1.0).unit("1"),
         LimitsOverTemperature => Variable::boolean("limits.overTemperature", "The running turbofan's fan-face temperature is above limits.Tt2Max or its Tt4 above the definition's limit").output(),
+        GasChemistry => Variable::integer("gas.chemistry", "Burner chemistry of the turbofan's burner and afterburner and the ramjet combustor: 0 frozen complete-combustion products (fast), 1 chemical equilibrium (NASA CEA method, tabulated; built on first use, about 1 s)").parameter(0).range(0.0, 1.0),
     }
 }
 
@@ -143,6 +145,15 @@ impl TbccEngine {
             definition_file: definition_file.to_owned(),
             scale: values.real(Var::EngineScale),
             inlet_design_mach: values.real(Var::InletDesignMach),
+            chemistry: match values.integer(Var::GasChemistry) {
+                0 => Chemistry::Frozen,
+                1 => Chemistry::Equilibrium,
+                other => {
+                    return Err(ModelError::error(format!(
+                        "gas.chemistry = {other} is not allowed: 0 frozen or 1 equilibrium"
+                    )))
+                }
+            },
         })
     }
 
