@@ -6,9 +6,10 @@
 
 use tbcc::gas::equilibrium::{equilibrate_hp, EquilibriumFuel, Reactants};
 use tbcc::gas::{Burner, Chemistry, FlowStation, GasModel};
-use tbcc::installation::constant_dynamic_pressure_altitude;
-use tbcc::tbcc::mode::{ModeCommand, ModeSchedule};
-use tbcc::tbcc::{EngineInputs, EngineState, Plant, PlantParameters};
+mod support;
+
+use support::climb::{self, inputs, DT};
+use tbcc::tbcc::{Plant, PlantParameters};
 
 const ATM: f64 = 101_325.0;
 /// The table's stated bound on the temperature of an HP state up to 3000 K (docs/gas.md 9.4).
@@ -103,25 +104,13 @@ fn climb(chemistry: Chemistry) -> Vec<[f64; 4]> {
         ..PlantParameters::repository_default()
     })
     .expect("plant");
-    let schedule = ModeSchedule {
-        tt2_max: 580.0,
-        ..ModeSchedule::default()
-    };
-    let inputs = |mach: f64| EngineInputs {
-        mach,
-        altitude: constant_dynamic_pressure_altitude(mach, 50_000.0).expect("path"),
-        delta_isa: 0.0,
-        throttle: 1.0,
-        afterburner: 1.0,
-        command: ModeCommand::Automatic,
-    };
-    let mut engine = EngineState::new(&plant);
-    engine.trim(&plant, &inputs(0.3), &schedule).expect("trim");
+    let schedule = climb::schedule();
+    let mut engine = climb::trimmed(&plant);
     let mut rows = Vec::new();
-    for k in 0..=4200 {
-        let mach = 0.3 + 1e-3 * f64::from(k);
+    for k in 0..=climb::STEPS {
+        let mach = climb::mach(k);
         engine
-            .advance(&plant, &inputs(mach), &schedule, 0.01)
+            .advance(&plant, &inputs(mach), &schedule, DT)
             .expect("step");
         if k % 300 == 0 {
             let o = engine.outputs();
