@@ -8,6 +8,7 @@
 //! Dowell & Jarratt, BIT 11 (1971) 168-174 for the Illinois modification.
 
 use super::error::{GasError, GasResult};
+use crate::solver::counters;
 use std::sync::OnceLock;
 
 /// Relative step below which an iteration is taken as converged.
@@ -36,6 +37,25 @@ pub(crate) fn newton_increasing(
 /// iterate. For a smooth function Newton's error after a step of relative size d is
 /// about `|f''/(2 f')| x d^2`, so callers choose `newton_exit` from that bound.
 pub(crate) fn newton_with_exit(
+    quantity: &'static str,
+    mut f: impl FnMut(f64) -> (f64, f64),
+    lo: f64,
+    hi: f64,
+    guess: f64,
+    newton_exit: f64,
+) -> GasResult<f64> {
+    let mut evaluations = 0;
+    let counted = |x: f64| {
+        evaluations += 1;
+        f(x)
+    };
+    let root = bracketed_newton(quantity, counted, lo, hi, guess, newton_exit);
+    counters::record_gas_inversion(evaluations);
+    root
+}
+
+/// The iteration of [`newton_with_exit`].
+fn bracketed_newton(
     quantity: &'static str,
     mut f: impl FnMut(f64) -> (f64, f64),
     mut lo: f64,
@@ -81,6 +101,26 @@ pub(crate) fn newton_with_exit(
 /// signs (or one is zero), by the Illinois variant of regula falsi. `x_tolerance` is
 /// the absolute width at which the bracket counts as converged.
 pub(crate) fn illinois(
+    quantity: &'static str,
+    mut f: impl FnMut(f64) -> GasResult<f64>,
+    a: f64,
+    fa: f64,
+    b: f64,
+    fb: f64,
+    x_tolerance: f64,
+) -> GasResult<f64> {
+    let mut evaluations = 0;
+    let counted = |x: f64| {
+        evaluations += 1;
+        f(x)
+    };
+    let root = regula_falsi(quantity, counted, a, fa, b, fb, x_tolerance);
+    counters::record_gas_inversion(evaluations);
+    root
+}
+
+/// The iteration of [`illinois`].
+fn regula_falsi(
     quantity: &'static str,
     mut f: impl FnMut(f64) -> GasResult<f64>,
     mut a: f64,

@@ -5,8 +5,11 @@
 //!   in a preallocated, reusable [`NewtonSolver`].
 //! * [`broyden`]: the rank-one ("good" Broyden) update of the inverse Jacobian used
 //!   between finite-difference Jacobians.
+//! * [`counters`]: per-thread work counters (Newton iterations, residual evaluations, gas
+//!   inversions) that the benchmarks print.
 
 pub mod broyden;
+pub mod counters;
 pub mod newton;
 
 pub use newton::{NewtonOptions, NewtonSolver, SolveError, SolveReport, StopReason};

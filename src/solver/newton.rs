@@ -34,6 +34,7 @@
 //! storage (n^2 + n numbers), once per finite-difference Jacobian.
 
 use super::broyden::update_inverse;
+use super::counters;
 use nalgebra::{DMatrix, DVector, LU};
 
 /// Settings of the Newton iteration.
@@ -243,6 +244,31 @@ impl NewtonSolver {
     /// (or, on failure, the best point found). `residual` writes F(x) into its second
     /// argument.
     pub fn solve<E, F>(
+        &mut self,
+        residual: F,
+        unknowns: &mut DVector<f64>,
+    ) -> Result<SolveReport, SolveError<E>>
+    where
+        F: FnMut(&DVector<f64>, &mut DVector<f64>) -> Result<(), E>,
+    {
+        let result = self.iterate(residual, unknowns);
+        match &result {
+            Ok(report) | Err(SolveError::NotConverged { report }) => counters::record_newton(
+                report.iterations,
+                report.residual_evaluations,
+                report.jacobian_evaluations,
+            ),
+            // Refused at the starting point, after its one evaluation.
+            Err(SolveError::Residual(_) | SolveError::NonFiniteResidual { .. }) => {
+                counters::record_newton(0, 1, 0)
+            }
+            Err(_) => counters::record_newton(0, 0, 0),
+        }
+        result
+    }
+
+    /// The iteration of [`NewtonSolver::solve`].
+    fn iterate<E, F>(
         &mut self,
         mut residual: F,
         unknowns: &mut DVector<f64>,

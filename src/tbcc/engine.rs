@@ -47,6 +47,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::controller::FuelController;
+use super::inlet_memo::InletMemo;
 use super::mode::{Mode, ModeCommand, ModeEvent, ModeEvents, ModeInputs, ModeLogic, ModeSchedule};
 use super::plant::Plant;
 use super::TbccError;
@@ -329,6 +330,8 @@ pub struct EngineState {
     turbofan: TurbofanState,
     fuel: FuelController,
     outputs: EngineOutputs,
+    #[serde(skip)]
+    inlet_memo: InletMemo,
 }
 
 /// The turbofan's flight condition: the free stream's Mach number, altitude and day.
@@ -603,6 +606,7 @@ impl EngineState {
             },
             fuel: FuelController::new(plant),
             outputs: EngineOutputs::default(),
+            inlet_memo: InletMemo::default(),
         }
     }
 
@@ -736,26 +740,30 @@ impl EngineState {
     /// (or the inlet goes subcritical); more: the inlet runs supercritical, as it does for
     /// the turbofan alone.
     fn inlet_step(
-        &self,
+        &mut self,
         plant: &Plant,
         flight: &FlightState,
         valve: Valve,
     ) -> Result<InletSolution, TbccError> {
         let demand = self.turbofan.corrected_demand();
         if !(valve.ramjet_lit && flight.mach > 1.0) {
-            return Ok(plant
-                .inlet
-                .solve(flight, EngineDemand::CorrectedFlow(demand))?);
+            return Ok(self.inlet_memo.solve(
+                &plant.inlet,
+                flight,
+                EngineDemand::CorrectedFlow(demand),
+            )?);
         }
-        let critical = plant.inlet.solve(flight, EngineDemand::Critical)?;
+        let critical = self
+            .inlet_memo
+            .solve(&plant.inlet, flight, EngineDemand::Critical)?;
         let supply = critical.engine_corrected_flow;
         let asked = (1.0 - valve.position) * demand + valve.position * supply;
         if asked == supply {
             Ok(critical)
         } else {
-            Ok(plant
-                .inlet
-                .solve(flight, EngineDemand::CorrectedFlow(asked))?)
+            Ok(self
+                .inlet_memo
+                .solve(&plant.inlet, flight, EngineDemand::CorrectedFlow(asked))?)
         }
     }
 

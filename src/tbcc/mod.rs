@@ -8,6 +8,7 @@
 
 pub mod controller;
 pub mod engine;
+mod inlet_memo;
 pub mod mode;
 pub mod plant;
 

@@ -193,15 +193,24 @@ impl Transient {
         let at_speeds = |flow: &DVector<f64>| {
             OffDesignUnknowns::from_flow(FlowUnknowns::from_vector(flow), speeds)
         };
+        // The chain at the last point the solver tried: a converged solve ends on an
+        // evaluation at its solution, which is then the state returned (not evaluated again).
+        let mut last: Option<(OffDesignUnknowns<f64>, CycleState)> = None;
         let residuals = |x: &DVector<f64>, f: &mut DVector<f64>| -> TurbofanResult<()> {
-            let state = engine.evaluate(&free_stream, ram_recovery, point, &at_speeds(x), false)?;
+            let unknowns = at_speeds(x);
+            last = None;
+            let state = engine.evaluate(&free_stream, ram_recovery, point, &unknowns, false)?;
             engine.flow_residuals(&state).write(f.as_mut_slice());
+            last = Some((unknowns, state));
             Ok(())
         };
         let solved = self.newton.solve(residuals, &mut self.flow);
         self.unknowns = at_speeds(&self.flow);
         solved.map_err(|e| TurbofanError::from_solve("transient flow balance", e))?;
-        engine.evaluate(&free_stream, ram_recovery, point, &self.unknowns, false)
+        match last {
+            Some((unknowns, state)) if unknowns == self.unknowns => Ok(state),
+            _ => engine.evaluate(&free_stream, ram_recovery, point, &self.unknowns, false),
+        }
     }
 
     /// Advances by `dt_s` at the operating point `point` (its Tt4 and T_ab are the

@@ -1,0 +1,169 @@
+//! Cost of one 10 ms engine sub-step (`EngineState::advance`, what fmi2DoStep at a 10 ms
+//! communication step runs once, without the FMI layer) in each mode and through the
+//! transition, for the repository's default engine and for the high-Mach turbofan
+//! `tbcc_turbofan.json`, with the work behind each figure: Newton solves, iterations,
+//! residual evaluations (one element chain each for the turbofan), finite-difference
+//! Jacobians and scalar gas inversions per step, from `tbcc::solver::counters`. Each
+//! timing is the median of repeated runs of the same 500 steps from a saved state, with
+//! the spread (min to max of the runs).
+//!
+//! `cargo bench --bench engine_step`
+
+use std::time::Instant;
+
+use tbcc::solver::counters::{self, WorkCounts};
+use tbcc::tbcc::mode::{ModeCommand, ModeSchedule};
+use tbcc::tbcc::{EngineInputs, EngineState, Plant, PlantParameters};
+
+const DT: f64 = 0.01;
+const STEPS: u32 = 500;
+const REPEATS: usize = 15;
+
+/// A label, the flight and power, the transition Mach number and the time to fly before
+/// timing, s.
+struct Scenario {
+    label: &'static str,
+    mach: f64,
+    altitude: f64,
+    afterburner: f64,
+    transition_mach: f64,
+    settle: f64,
+}
+
+const SCENARIOS: [Scenario; 5] = [
+    Scenario {
+        label: "turbofan, Mach 0.8, sea level, max dry",
+        mach: 0.8,
+        altitude: 0.0,
+        afterburner: 0.0,
+        transition_mach: 2.5,
+        settle: 0.0,
+    },
+    Scenario {
+        label: "turbofan, Mach 2.0, 12.5 km, max reheat",
+        mach: 2.0,
+        altitude: 12_527.0,
+        afterburner: 1.0,
+        transition_mach: 2.5,
+        settle: 0.0,
+    },
+    Scenario {
+        label: "turbofan, Mach 2.45, 15.4 km, max reheat",
+        mach: 2.45,
+        altitude: 15_370.0,
+        afterburner: 1.0,
+        transition_mach: 2.5,
+        settle: 0.0,
+    },
+    Scenario {
+        label: "transition, Mach 2.5, 15.4 km (valve travel)",
+        mach: 2.5,
+        altitude: 15_370.0,
+        afterburner: 1.0,
+        transition_mach: 2.5,
+        settle: 0.6,
+    },
+    Scenario {
+        label: "ramjet, Mach 4.0, 21.4 km",
+        mach: 4.0,
+        altitude: 21_370.0,
+        afterburner: 0.0,
+        transition_mach: 2.0,
+        settle: 6.0,
+    },
+];
+
+fn per_step(total: u64) -> f64 {
+    total as f64 / f64::from(STEPS)
+}
+
+fn run(plant: &Plant, tt2_max: f64, scenario: &Scenario) {
+    let inputs = EngineInputs {
+        mach: scenario.mach,
+        altitude: scenario.altitude,
+        delta_isa: 0.0,
+        throttle: 1.0,
+        afterburner: scenario.afterburner,
+        command: ModeCommand::Automatic,
+    };
+    let schedule = ModeSchedule {
+        transition_mach: scenario.transition_mach,
+        tt2_max,
+        ..ModeSchedule::default()
+    };
+    let mut engine = EngineState::new(plant);
+    if let Err(error) = engine.trim(plant, &inputs, &schedule) {
+        println!("  {:<48} trim failed: {error}", scenario.label);
+        return;
+    }
+    let mut t = 0.0;
+    while t < scenario.settle - 1e-9 {
+        engine
+            .advance(plant, &inputs, &schedule, DT)
+            .expect("settle");
+        t += DT;
+    }
+    let start = engine.clone();
+    let mut work = WorkCounts::default();
+    let mut times: Vec<f64> = (0..REPEATS)
+        .map(|_| {
+            engine.clone_from(&start);
+            let before = counters::snapshot();
+            let clock = Instant::now();
+            for _ in 0..STEPS {
+                engine.advance(plant, &inputs, &schedule, DT).expect("step");
+            }
+            let elapsed = clock.elapsed().as_secs_f64() * 1e6 / f64::from(STEPS);
+            work = counters::snapshot() - before;
+            elapsed
+        })
+        .collect();
+    times.sort_by(f64::total_cmp);
+    println!(
+        "  {:<48} {:>8.2} us  (spread {:.2} to {:.2}); mode at the end {}",
+        scenario.label,
+        times[REPEATS / 2],
+        times[0],
+        times[REPEATS - 1],
+        engine.outputs().mode
+    );
+    println!(
+        "  {:<48} per step: {:.2} Newton solves, {:.2} iterations, {:.2} residual evaluations, \
+         {:.3} Jacobians, {:.1} gas inversions ({:.1} evaluations)",
+        "",
+        per_step(work.newton_solves),
+        per_step(work.newton_iterations),
+        per_step(work.residual_evaluations),
+        per_step(work.jacobian_evaluations),
+        per_step(work.gas_inversions),
+        per_step(work.gas_inversion_evaluations),
+    );
+}
+
+fn main() {
+    // (definition file, fan-face temperature limit of the schedule, K)
+    let engines = [
+        (
+            tbcc::tbcc::plant::DEFAULT_DEFINITION_FILE,
+            ModeSchedule::default().tt2_max,
+        ),
+        ("tbcc_turbofan.json", 800.0),
+    ];
+    for (definition_file, tt2_max) in engines {
+        let parameters = PlantParameters {
+            definition_file: definition_file.into(),
+            ..PlantParameters::repository_default()
+        };
+        let plant = match Plant::build(&parameters) {
+            Ok(plant) => plant,
+            Err(error) => {
+                println!("{definition_file}: plant not built: {error}");
+                continue;
+            }
+        };
+        println!("engine {definition_file}, limits.Tt2Max {tt2_max} K, 10 ms sub-steps:");
+        for scenario in &SCENARIOS {
+            run(&plant, tt2_max, scenario);
+        }
+    }
+}
