@@ -1,5 +1,9 @@
 //! The combined engine along a fixed climb, against its recorded outputs: optimisations must
-//! keep every output within 1e-9 relative (issue: performance). The climb: Mach 0.3 to 4.5
+//! keep every output within 1e-6 relative (issue 17). Not bit for bit: the speed-ups end
+//! iterations at their tolerance by other paths (a Newton inversion that stops one step
+//! earlier moves a temperature by 1e-14, and the engine balance, converged to 1e-8 in its
+//! normalised residuals, can then take another iteration count), so the outputs move within
+//! the solvers' tolerances, well below 1e-6; the worst deviation is printed. The climb: Mach 0.3 to 4.5
 //! at 0.1 Mach per second on the 50 kPa constant dynamic-pressure path, full throttle and
 //! reheat, 10 ms steps, through the turbofan-to-ramjet transition at Mach 2.5.
 //!
@@ -56,7 +60,7 @@ fn climb() -> Vec<[f64; 8]> {
 }
 
 #[test]
-fn outputs_along_a_fixed_climb_stay_within_1e_9_of_the_record() {
+fn outputs_along_a_fixed_climb_stay_within_1e_6_of_the_record() {
     let rows = climb();
     if std::env::var_os("TBCC_RECORD").is_some() {
         let text: String = std::iter::once(
@@ -81,14 +85,22 @@ fn outputs_along_a_fixed_climb_stay_within_1e_9_of_the_record() {
         .map(|l| l.split(',').map(|v| v.parse().expect("number")).collect())
         .collect();
     assert_eq!(recorded.len(), rows.len());
+    let mut worst = (0.0, 0.0, 0);
     for (row, old) in rows.iter().zip(&recorded) {
         for (j, (new, old)) in row.iter().zip(old).enumerate() {
-            let scale = old.abs().max(1e-3);
+            let deviation = (new - old).abs() / old.abs().max(1e-3);
             assert!(
-                (new - old).abs() <= 1e-9 * scale,
+                deviation <= 1e-6,
                 "Mach {}: column {j} is {new}, recorded {old}",
                 row[0]
             );
+            if deviation > worst.0 {
+                worst = (deviation, row[0], j);
+            }
         }
     }
+    println!(
+        "worst relative deviation from the record: {:.3e} (Mach {}, column {})",
+        worst.0, worst.1, worst.2
+    );
 }

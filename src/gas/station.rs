@@ -16,13 +16,17 @@
 //! for T(M)).
 
 use super::error::{GasError, GasResult};
-use super::solve::newton_increasing;
+use super::solve::{newton_increasing, newton_with_exit};
 use super::thermo::Gas;
 use crate::error::RangeError;
 use serde::{Deserialize, Serialize};
 
 /// Highest Mach number accepted for a static state.
 pub const MAX_MACH: f64 = 30.0;
+
+/// Relative Newton step that ends the static temperature from Mach number
+/// ([`FlowStation::static_from_mach`]; error bound in its notes).
+const MACH_NEWTON_EXIT: f64 = 1e-7;
 
 /// Which of the two isentropic solutions for a given area is wanted.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -205,8 +209,11 @@ impl FlowStation {
         Ok(self.static_state_unchecked(t))
     }
 
-    /// Static temperature at Mach `mach`: root of `M^2 a^2(T) - 2 (h_t - h(T))`,
-    /// which increases with T; no range check of the result.
+    /// Static temperature at Mach `mach`: root of `g(T) = M^2 a^2(T) - 2 (h_t - h(T))`,
+    /// which increases with T; no range check of the result. The iteration ends after a
+    /// Newton step below [`MACH_NEWTON_EXIT`] relative: the next error is then below
+    /// |g''/(2 g')| T (1e-7)^2, and |g''/g'| is at most cp'/cp < 1e-3/K (a^2 = gamma R T
+    /// is nearly linear in T), i.e. under 2e-14 relative up to 3000 K.
     fn temperature_at_mach(&self, mach: f64) -> GasResult<f64> {
         let gas = &self.gas;
         let r = gas.gas_constant();
@@ -235,12 +242,13 @@ impl FlowStation {
                 max: state.mach,
             }));
         }
-        newton_increasing(
+        newton_with_exit(
             "static temperature from Mach number",
             residual,
             t_min,
             tt,
             guess,
+            MACH_NEWTON_EXIT,
         )
     }
 
