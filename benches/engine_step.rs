@@ -105,13 +105,20 @@ fn run(plant: &Plant, tt2_max: f64, scenario: &Scenario) {
     }
     let start = engine.clone();
     let mut work = WorkCounts::default();
+    let mut warned = 0;
+    let mut first_warning = None;
     let mut times: Vec<f64> = (0..REPEATS)
         .map(|_| {
             engine.clone_from(&start);
+            warned = 0;
             let before = counters::snapshot();
             let clock = Instant::now();
             for _ in 0..STEPS {
-                engine.advance(plant, &inputs, &schedule, DT).expect("step");
+                let notes = engine.advance(plant, &inputs, &schedule, DT).expect("step");
+                if let Some(warning) = notes.warning {
+                    warned += 1;
+                    first_warning.get_or_insert(warning);
+                }
             }
             let elapsed = clock.elapsed().as_secs_f64() * 1e6 / f64::from(STEPS);
             work = counters::snapshot() - before;
@@ -138,6 +145,12 @@ fn run(plant: &Plant, tt2_max: f64, scenario: &Scenario) {
         per_step(work.gas_inversions),
         per_step(work.gas_inversion_evaluations),
     );
+    if let Some(warning) = first_warning {
+        println!(
+            "  {:<48} {warned} of {STEPS} steps warned, first: {warning}",
+            ""
+        );
+    }
 }
 
 fn main() {

@@ -2,7 +2,7 @@
 //! them: fmi2DoStep at a 10 ms communication step in each mode and in the transition, with
 //! frozen and with equilibrium burner chemistry (gas.chemistry 0 and 1),
 //! fmi2Instantiate, fmi2GetFMUstate/fmi2SetFMUstate, the FMU file size and the resident
-//! memory of 1 and 100 instances. Each timing is the median of repeated runs with the spread
+//! memory of 1 and 1000 instances (per instance). Each timing is the median of repeated runs with the spread
 //! (min to max of the runs). Build the FMUs first: `cargo run --release -p fmu -- --no-run`.
 //!
 //! `cargo bench --bench fmu_api`
@@ -178,7 +178,7 @@ fn main() {
     let one = fmu.instantiate("one", false).expect("instantiate");
     one.initialize(0.0, None).expect("initialize");
     let after_one = resident_kib();
-    let many: Vec<_> = (0..100)
+    let many: Vec<_> = (0..1000)
         .map(|k| {
             let i = fmu
                 .instantiate(&format!("instance {k}"), false)
@@ -188,10 +188,13 @@ fn main() {
         })
         .collect();
     let after_many = resident_kib();
+    let growth = after_many.saturating_sub(after_one);
     println!(
-        "resident memory: process with the FMU loaded {before} KiB; +{} KiB for 1 instance, +{} KiB for 100 more",
+        "resident memory: process with the FMU loaded {before} KiB; +{} KiB for 1 instance, \
+         +{growth} KiB for 1000 more ({:.1} KiB per instance; the process with 1001 instances {:.1} MiB)",
         after_one.saturating_sub(before),
-        after_many.saturating_sub(after_one)
+        growth as f64 / 1000.0,
+        after_many as f64 / 1024.0
     );
     drop(many);
 }

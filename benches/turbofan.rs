@@ -2,7 +2,10 @@
 //! over repeats, for one point warm-started from a neighbour (Tt4 1 K away), one point
 //! from a cold start (design unknowns, fresh Jacobian), and a 200-point Mach sweep
 //! 0 to 3 at 35 000 ft (max dry, afterburner at maximum), warm starts with
-//! continuation. Run: `cargo bench --bench turbofan`.
+//! continuation; for the pyCycle mixed-flow engine (its Tt4 3100 degR off-design point)
+//! and for the high-Mach `tbcc_turbofan.json` (Tt4 5 % below its design). The figure after
+//! each timing is the Newton residual evaluations (element chains) of one run.
+//! Run: `cargo bench --bench turbofan`.
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -29,13 +32,24 @@ fn median_us(label: &str, repeats: usize, mut run: impl FnMut() -> usize) {
 }
 
 fn main() {
-    let definition = EngineDefinition::from_json_path(
-        resources::repository().join("engines/pycycle_mixedflow.json"),
-    )
-    .expect("definition");
+    for (file, tt4_k) in [
+        ("pycycle_mixedflow.json", Some(3100.0 * 5.0 / 9.0)),
+        ("tbcc_turbofan.json", None),
+    ] {
+        println!("engine {file}:");
+        bench_engine(file, tt4_k);
+    }
+}
+
+/// The three figures for the engine `file` at off-design Tt4 `tt4_k` (K; `None`: 5 %
+/// below the design Tt4).
+fn bench_engine(file: &str, tt4_k: Option<f64>) {
+    let definition =
+        EngineDefinition::from_json_path(resources::repository().join("engines").join(file))
+            .expect("definition");
     let engine = Turbofan::design(definition).expect("design");
     let od = OperatingPoint {
-        tt4_k: 3100.0 * 5.0 / 9.0,
+        tt4_k: tt4_k.unwrap_or(0.95 * engine.design_point().tt4_k),
         ..engine.design_point()
     };
     let neighbour = OperatingPoint {
