@@ -16,9 +16,12 @@ fn tool(args: &[&str]) -> std::process::Output {
 
 #[test]
 fn point_prints_performance_and_every_station() {
-    // pyCycle's OD point: 35 000 ft geopotential, M 0.8, T4 3100 R, T_ab 3400 R.
+    // pyCycle's OD point of its mixed-flow case: 35 000 ft geopotential, M 0.8, T4 3100 R,
+    // T_ab 3400 R.
     let out = tool(&[
         "point",
+        "--engine",
+        "pycycle_mixedflow.json",
         "--mach",
         "0.8",
         "--altitude-m",
