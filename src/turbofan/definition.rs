@@ -16,6 +16,7 @@ use serde::{Deserialize, Serialize};
 use super::error::TurbofanError;
 use super::map::Interpolation;
 use super::unknowns::SpoolPair;
+use super::variable_geometry::VariableGeometry;
 use crate::gas::Chemistry;
 
 /// How an altitude is measured.
@@ -135,6 +136,9 @@ pub struct CompressorDefinition {
     pub isentropic_efficiency: f64,
     /// Design exit Mach number.
     pub exit_mach: f64,
+    /// Variable vanes as a schedule of map modifiers; absent: fixed geometry.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub variable_geometry: Option<VariableGeometry>,
 }
 
 /// A turbine (HPT, LPT).

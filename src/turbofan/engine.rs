@@ -41,6 +41,7 @@ use super::error::{TurbofanError, TurbofanResult};
 use super::map::{
     CompressorMap, DesignPoint, ScaledCompressorMap, ScaledTurbineMap, SurgeMargins, TurbineMap,
 };
+use super::variable_geometry;
 use crate::atmosphere;
 use crate::cycle::afterburner::Reheat;
 use crate::cycle::compressor::{corrected_flow, corrected_speed};
@@ -309,9 +310,10 @@ impl StageSchedule for DesignSchedule<'_> {
     }
 }
 
-/// Map lookups at the off-design unknowns.
+/// Map lookups at the off-design unknowns, with the vane schedules' modifiers.
 struct MapSchedule<'a> {
     maps: &'a Maps,
+    definition: &'a EngineDefinition,
     unknowns: &'a OffDesignUnknowns<f64>,
 }
 
@@ -322,16 +324,31 @@ impl StageSchedule for MapSchedule<'_> {
         inlet: &FlowStation,
     ) -> TurbofanResult<StagePoint> {
         let OffDesignUnknowns { speeds, rlines, .. } = self.unknowns;
-        let (map, speed, rline) = match stage {
-            CompressorStage::Fan => (&self.maps.fan, speeds.low, rlines.fan),
-            CompressorStage::Lpc => (&self.maps.lpc, speeds.low, rlines.lpc),
-            CompressorStage::Hpc => (&self.maps.hpc, speeds.high, rlines.hpc),
+        let d = self.definition;
+        let (map, compressor, speed, rline) = match stage {
+            CompressorStage::Fan => (&self.maps.fan, &d.fan, speeds.low, rlines.fan),
+            CompressorStage::Lpc => (&self.maps.lpc, &d.lpc, speeds.low, rlines.lpc),
+            CompressorStage::Hpc => (&self.maps.hpc, &d.hpc, speeds.high, rlines.hpc),
         };
-        let point = map.lookup(corrected_speed(inlet, speed), rline)?;
+        let corrected = corrected_speed(inlet, speed);
+        let point = map.lookup(corrected, rline)?;
+        let modifiers = compressor.variable_geometry.as_ref().map_or(
+            variable_geometry::MapModifiers::NONE,
+            |schedule| {
+                let design_speed = map.scalars().speed * map.map().design_point().speed;
+                schedule.modifiers(corrected / design_speed)
+            },
+        );
+        let (pressure_ratio, flow, efficiency) = variable_geometry::modified(
+            modifiers,
+            point.pressure_ratio.value,
+            point.corrected_flow.value,
+            point.efficiency.value,
+        );
         Ok(StagePoint {
-            pressure_ratio: point.pressure_ratio.value,
-            efficiency: point.efficiency.value,
-            map_flow: Some(point.corrected_flow.value),
+            pressure_ratio,
+            efficiency,
+            map_flow: Some(flow),
         })
     }
 
@@ -716,6 +733,7 @@ impl Turbofan {
         };
         let schedule = MapSchedule {
             maps: &self.maps,
+            definition: &self.definition,
             unknowns: x,
         };
         let mode = SizingMode::OffDesign {

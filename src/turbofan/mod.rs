@@ -11,6 +11,7 @@
 //! * [`limiter`]: N1, N2 and Tt4 held by lowering the demanded Tt4.
 //! * [`paths`]: the constant dynamic-pressure flight paths of the TBCC climb.
 //! * [`transient`]: spool dynamics with rotor inertias.
+//! * [`variable_geometry`]: vane schedules as map modifiers over corrected speed.
 //! * [`unknowns`]: the named unknowns and residuals of the balances, the spool pair.
 //! * [`error`]: the module's error values.
 //! * [`validation`]: deltas against pyCycle's published case.
@@ -26,6 +27,7 @@ pub mod power;
 pub mod transient;
 pub mod unknowns;
 pub mod validation;
+pub mod variable_geometry;
 
 pub use definition::EngineDefinition;
 pub use engine::{OffDesignSolution, OffDesignSolver, OperatingPoint, Performance, Turbofan};
