@@ -256,6 +256,11 @@ pub struct PowerSettingDefinition {
     pub min_afterburner_temperature_k: f64,
     /// Afterburner exit temperature at maximum reheat (afterburner 1), K.
     pub max_afterburner_temperature_k: f64,
+    /// Fan-face total temperature (the theta break, K) below which the maximum dry Tt4
+    /// falls in proportion to it, Tt4,max dry (Tt2 / Tt2,break), never below idle; absent:
+    /// the same maximum at every Tt2 (module notes of [`crate::turbofan::power`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_dry_break_tt2_k: Option<f64>,
 }
 
 /// Operating limits reported with each solution.

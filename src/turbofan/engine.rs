@@ -332,19 +332,24 @@ impl StageSchedule for MapSchedule<'_> {
         };
         let corrected = corrected_speed(inlet, speed);
         let point = map.lookup(corrected, rline)?;
-        let modifiers = compressor.variable_geometry.as_ref().map_or(
-            variable_geometry::MapModifiers::NONE,
-            |schedule| {
-                let design_speed = map.scalars().speed * map.map().design_point().speed;
-                schedule.modifiers(corrected / design_speed)
-            },
-        );
-        let (pressure_ratio, flow, efficiency) = variable_geometry::modified(
-            modifiers,
+        let (pressure_ratio, flow, efficiency) = (
             point.pressure_ratio.value,
             point.corrected_flow.value,
             point.efficiency.value,
         );
+        // Fixed geometry keeps the map's values untouched (bit for bit).
+        let (pressure_ratio, flow, efficiency) = match &compressor.variable_geometry {
+            None => (pressure_ratio, flow, efficiency),
+            Some(schedule) => {
+                let design_speed = map.scalars().speed * map.map().design_point().speed;
+                variable_geometry::modified(
+                    schedule.modifiers(corrected / design_speed),
+                    pressure_ratio,
+                    flow,
+                    efficiency,
+                )
+            }
+        };
         Ok(StagePoint {
             pressure_ratio,
             efficiency,
@@ -799,6 +804,12 @@ impl Turbofan {
     /// Net power of each spool (W; positive accelerates).
     pub(crate) fn spool_net_powers(&self, state: &CycleState) -> TurbofanResult<SpoolPair<f64>> {
         Ok(self.elements.spool_balances(state)?.map(|b| b.net_power))
+    }
+
+    /// Free-stream (and fan-face) total temperature at a flight condition, K.
+    pub(crate) fn flight_total_temperature(&self, flight: &FlightCondition) -> TurbofanResult<f64> {
+        let (free_stream, _) = flight_state(&self.model, &self.definition, flight)?;
+        Ok(free_stream.station.total_temperature())
     }
 
     /// The free stream (unit airflow) and inlet recovery at a flight condition.

@@ -6,6 +6,11 @@
 //!   temperature schedule, the simplest of the fuel-control laws of Walsh & Fletcher,
 //!   *Gas Turbine Performance*, 2nd ed., 2004, ch. 7; limits N1, N2, Tt4 and Tt2 are
 //!   reported with each solution, not enforced.)
+//! * Theta break (optional, `max_dry_break_tt2_k`): below the fan-face total temperature
+//!   Tt2,break, maximum dry is Tt4,max dry (Tt2 / Tt2,break) (not below idle), the
+//!   throttle-ratio control law of Mattingly, *Elements of Propulsion*, AIAA 2006
+//!   (Tt4 proportional to theta0 below the break, so that the corrected speeds of an
+//!   engine designed for a hot fan face stay on its maps when the fan face is cold).
 //! * Continuation: when the warm-started Newton solve of a point fails, the point is
 //!   approached from the solver's last converged point along the straight path in
 //!   (Mach, altitude, temperature offset, Tt4, T_ab), with the step halved on failure
@@ -48,9 +53,22 @@ impl Turbofan {
         let schedule = &self.definition().power_setting;
         let throttle = RangeError::check("throttle", setting.throttle, 0.0, 1.0)?;
         let afterburner = RangeError::check("afterburner setting", setting.afterburner, 0.0, 1.0)?;
+        let max_dry_tt4_k = match schedule.max_dry_break_tt2_k {
+            None => schedule.max_dry_tt4_k,
+            Some(break_tt2) => {
+                let break_tt2 = RangeError::check(
+                    "power_setting.max_dry_break_tt2_k",
+                    break_tt2,
+                    200.0,
+                    2000.0,
+                )?;
+                let tt2 = self.flight_total_temperature(&flight)?;
+                (schedule.max_dry_tt4_k * (tt2 / break_tt2).min(1.0)).max(schedule.idle_tt4_k)
+            }
+        };
         Ok(OperatingPoint {
             flight,
-            tt4_k: lerp(schedule.idle_tt4_k, schedule.max_dry_tt4_k, throttle),
+            tt4_k: lerp(schedule.idle_tt4_k, max_dry_tt4_k, throttle),
             afterburner_temperature_k: (afterburner > 0.0).then(|| {
                 lerp(
                     schedule.min_afterburner_temperature_k,

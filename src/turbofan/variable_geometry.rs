@@ -37,15 +37,6 @@ pub struct MapModifiers {
     pub efficiency: f64,
 }
 
-impl MapModifiers {
-    /// Fixed geometry.
-    pub const NONE: MapModifiers = MapModifiers {
-        flow: 1.0,
-        pressure_rise: 1.0,
-        efficiency: 1.0,
-    };
-}
-
 /// A vane schedule: points in increasing corrected speed, every factor positive and 1 at
 /// the design speed (checked when the definition is read).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
