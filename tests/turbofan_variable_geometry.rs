@@ -36,11 +36,11 @@ fn with_lpc_schedule(points: Vec<GeometryPoint>) -> Result<EngineDefinition, Str
     EngineDefinition::from_json_str(&json.to_string()).map_err(|e| e.to_string())
 }
 
-/// Take-off (Mach 0, sea level) at a part-power Tt4 of about 1290 K, where the fixed
-/// LPC runs near its choke side (map speed 1.13, R-line 2.9 of 1 to 3.2).
+/// Take-off (Mach 0, sea level) at Tt4 1290 K, where the fixed LPC runs near its choke
+/// side (map speed 1.12, R-line 2.8 of 1 to 3.2).
 fn take_off(engine: &Turbofan, label: &str) -> OffDesignSolution {
     let flight = constant_q_flight(50_000.0, 0.0).unwrap();
-    let point = engine
+    let mut point = engine
         .operating_point(
             flight,
             PowerSetting {
@@ -49,6 +49,7 @@ fn take_off(engine: &Turbofan, label: &str) -> OffDesignSolution {
             },
         )
         .unwrap();
+    point.tt4_k = 1290.0;
     engine
         .solve_continued(&mut engine.off_design_solver(), &point)
         .unwrap_or_else(|e| panic!("{label}: {e}"))
