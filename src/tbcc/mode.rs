@@ -103,7 +103,7 @@ impl Default for ModeSchedule {
         ModeSchedule {
             transition_mach: 2.5,
             hysteresis: 0.1,
-            tt2_max: 580.0,
+            tt2_max: super::plant::DEFAULT_TT2_MAX_K,
             valve_rate: 0.2,
             ignition_delay: 0.5,
             ramjet_ignition_mach: 1.8,

@@ -61,8 +61,15 @@ pub struct PlantParameters {
     pub chemistry: Chemistry,
 }
 
-/// The engine definition the FMU and the tools use unless told otherwise.
-pub const DEFAULT_DEFINITION_FILE: &str = "pycycle_mixedflow.json";
+/// The engine definition the FMU and the tools use unless told otherwise: the TBCC's
+/// high-Mach turbine leg (docs/turbofan.md, "High-Mach definition"); pyCycle's
+/// `pycycle_mixedflow.json` stays selectable and is the validation case.
+pub const DEFAULT_DEFINITION_FILE: &str = "tbcc_turbofan.json";
+
+/// Fan-face total temperature limit of [`DEFAULT_DEFINITION_FILE`] (its `max_tt2_k`), K:
+/// the default of the transition's early-start temperature, above the 747 K of Mach 3.5 on
+/// the 50 kPa path, so that a transition at Mach 3.5 starts at 3.5.
+pub const DEFAULT_TT2_MAX_K: f64 = 800.0;
 
 impl PlantParameters {
     /// The default engine of this repository's resources: [`DEFAULT_DEFINITION_FILE`] at
@@ -190,4 +197,20 @@ fn scaled_definition(path: &Path, scale: f64) -> Result<EngineDefinition, TbccEr
         spool.power_offtake_w *= scale;
     }
     Ok(definition)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_tt2_limit_is_the_default_definitions() {
+        let definition = EngineDefinition::from_json_path(
+            crate::resources::repository()
+                .join("engines")
+                .join(DEFAULT_DEFINITION_FILE),
+        )
+        .unwrap();
+        assert_eq!(definition.limits.max_tt2_k, DEFAULT_TT2_MAX_K);
+    }
 }

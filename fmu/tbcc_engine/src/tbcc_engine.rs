@@ -43,7 +43,7 @@ fmi_export::variable_table! {
         TransitionValveRate => Variable::real("transition.valveRate", "Air-valve rate limit, full strokes per second").parameter(0.2).range(0.01, 10.0).unit("1/s"),
         RamjetIgnitionDelay => Variable::real("ramjet.ignitionDelay", "Time from the first ramjet fuel to a stable flame").parameter(0.5).range(0.0, 10.0).unit("s"),
         RamjetIgnitionMach => Variable::real("ramjet.ignitionMach", "Lowest flight Mach number at which the ramjet burns").parameter(1.8).range(1.2, 3.0).unit("1"),
-        LimitsTt2Max => Variable::real("limits.Tt2Max", "Fan-face total temperature at which the transition starts early, and above which the running turbofan is over temperature").parameter(580.0).range(300.0, 1000.0).unit("K"),
+        LimitsTt2Max => Variable::real("limits.Tt2Max", "Fan-face total temperature at which the transition starts early, and above which the running turbofan is over temperature").parameter(tbcc::tbcc::plant::DEFAULT_TT2_MAX_K).range(300.0, 1000.0).unit("K"),
         InletDesignMach => Variable::real("inlet.designMach", "Design (shock-on-lip) Mach number of the five-shock inlet").parameter(4.0).range(3.0, 5.0).unit("1"),
         EngineCount => Variable::integer("engine.count", "Number of identical engines the outputs are for").parameter(1).range(1.0, 16.0),
         EngineScale => Variable::real("engine.scale", "Size of one engine relative to the engine definition (airflow and thrust scale with it)").parameter(1.0).range(0.1, 20.0).unit("1"),
