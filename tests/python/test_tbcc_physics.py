@@ -2,7 +2,7 @@
 
 An acceleration from Mach 0.3 at sea level to Mach 4.5 at the constant dynamic pressure
 of 50 kPa (altitude from the reference atmosphere beside these tests), full throttle and
-full reheat, at 0.05 Mach per second, for transition.Mach 2.0, 2.5 and 3.5; and a throttle
+full reheat, at 0.05 Mach per second, for transition.Mach 2.0, 2.5 and 3.5 (and 3.5 with limits.Tt2Max 580 K); and a throttle
 step at Mach 0.8. The thrust-continuity criterion is Wang et al. 2011's: installed thrust
 within 10 % of its value when the transition starts.
 """
@@ -62,7 +62,11 @@ def transition(result):
 
 @pytest.fixture(scope="module")
 def climbs(fmu_path):
-    return {m: climb(fmu_path, {"transition.Mach": m}) for m in (2.0, 2.5, 3.5)}
+    runs = {m: climb(fmu_path, {"transition.Mach": m}) for m in (2.0, 2.5, 3.5)}
+    # The fan-face limit set below the path's Mach 3.5 fan face (about 747 K; the default,
+    # tbcc_turbofan.json's 800 K, is above it).
+    runs["Tt2-limited"] = climb(fmu_path, {"transition.Mach": 3.5, "limits.Tt2Max": 580.0})
+    return runs
 
 
 @pytest.mark.parametrize("transition_mach", [2.0, 2.5])
@@ -97,11 +101,11 @@ def test_turbofan_runs_down_and_the_ramjet_takes_over(climbs, transition_mach):
 
 
 def test_late_transition_starts_early_at_the_fan_face_temperature_limit(climbs):
-    r = climbs[3.5]
+    r = climbs["Tt2-limited"]
     during, _ = transition(r)
     start = during[0]
     assert r["flight.Mach"][start] < 3.5
-    # limits.Tt2Max default 580 K: the sequence starts when the fan face reaches it, and
+    # limits.Tt2Max 580 K: the sequence starts when the fan face reaches it, and
     # the ramjet lights (mode 1) one ramjet.ignitionDelay (0.5 s, 50 outputs) later.
     reached = np.argmax(r["inlet.Tt2"] >= 580.0)
     assert 49 <= start - reached <= 51, (reached, start)
@@ -111,8 +115,11 @@ def test_late_transition_holds_thrust_within_10_percent(climbs):
     r = climbs[3.5]
     during, reference = transition(r)
     deviation = np.abs(r["thrust.installed"][during] / reference - 1.0).max()
-    print(f"transition.Mach 3.5 (starts at the Tt2 limit, Mach {r['flight.Mach'][during[0]]:.3f}): "
+    start_mach = r["flight.Mach"][during[0]]
+    print(f"transition.Mach 3.5 (starts at Mach {start_mach:.3f}): "
           f"largest deviation {100 * deviation:.1f} %")
+    # With the default fan-face limit the transition starts where it was asked to (issue 12).
+    assert 3.5 <= start_mach <= 3.55, start_mach
     assert deviation < 0.10
 
 
@@ -139,7 +146,9 @@ def test_installed_performance_trends_along_the_climb(climbs):
 
 
 def test_throttle_step_spools_up_with_a_physical_time_constant(fmu_path):
-    signals = np.array([(0.0, 0.4), (1.0, 0.4), (1.0, 1.0), (10.0, 1.0)],
+    # Idle to maximum dry: below its theta break (420 K) the default engine's dry throttle
+    # range is narrow at a cold fan face (Tt4 1200 to 1299 K here).
+    signals = np.array([(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (10.0, 1.0)],
                        dtype=[("time", float), ("control.throttle", float)])
     r = simulate_fmu(
         str(fmu_path), start_time=0.0, stop_time=10.0, step_size=0.01, output_interval=0.01,
