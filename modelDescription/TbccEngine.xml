@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TbccEngine" guid="{d3e20e3a-de95-75ea-107b-7519c7819c77}" description="Turbine-based combined-cycle engine (parallel turbofan and ramjet sharing a mixed-compression inlet and a nozzle): installed performance for vehicle trajectory simulation" version="0.1.0" generationTool="tbcc FMI export layer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TbccEngine" guid="{2b10d90c-87f4-b768-10d6-92699009912d}" description="Turbine-based combined-cycle engine (parallel turbofan and ramjet sharing a mixed-compression inlet and a nozzle): installed performance for vehicle trajectory simulation" version="0.1.0" generationTool="tbcc FMI export layer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TbccEngine" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -134,7 +134,7 @@
       <Real unit="1" min="1.2" max="3.0" start="1.8"/>
     </ScalarVariable>
     <ScalarVariable name="limits.Tt2Max" valueReference="18" description="Fan-face total temperature at which the transition starts early, and above which the running turbofan is over temperature" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="K" min="300.0" max="1000.0" start="580.0"/>
+      <Real unit="K" min="300.0" max="1000.0" start="800.0"/>
     </ScalarVariable>
     <ScalarVariable name="inlet.designMach" valueReference="19" description="Design (shock-on-lip) Mach number of the five-shock inlet" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="3.0" max="5.0" start="4.0"/>
@@ -146,7 +146,7 @@
       <Real unit="1" min="0.1" max="20.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="engine.definition" valueReference="22" description="Turbofan definition file in the FMU's resources/engines/" causality="parameter" variability="fixed" initial="exact">
-      <String start="pycycle_mixedflow.json"/>
+      <String start="tbcc_turbofan.json"/>
     </ScalarVariable>
     <ScalarVariable name="solver.subStep" valueReference="23" description="Longest internal sub-step of the engine dynamics; a communication step holds at most 1000 of them (fmi2DoStep refuses a longer step with fmi2Error)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0001" max="0.1" start="0.02"/>
