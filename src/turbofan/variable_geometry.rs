@@ -56,7 +56,12 @@ impl TryFrom<Vec<GeometryPoint>> for VariableGeometry {
             return Err("variable_geometry: the schedule has no points".into());
         }
         for pair in points.windows(2) {
-            if !(pair[1].relative_corrected_speed > pair[0].relative_corrected_speed) {
+            let (lower, upper) = (
+                pair[0].relative_corrected_speed,
+                pair[1].relative_corrected_speed,
+            );
+            // NaN compares as unordered and is refused too.
+            if upper.partial_cmp(&lower) != Some(std::cmp::Ordering::Greater) {
                 return Err(format!(
                     "variable_geometry: relative_corrected_speed must increase, but {} follows {}",
                     pair[1].relative_corrected_speed, pair[0].relative_corrected_speed
