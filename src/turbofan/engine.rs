@@ -41,6 +41,7 @@ use super::error::{TurbofanError, TurbofanResult};
 use super::map::{
     CompressorMap, DesignPoint, ScaledCompressorMap, ScaledTurbineMap, SurgeMargins, TurbineMap,
 };
+use super::variable_geometry;
 use crate::atmosphere;
 use crate::cycle::afterburner::Reheat;
 use crate::cycle::compressor::{corrected_flow, corrected_speed};
@@ -309,9 +310,10 @@ impl StageSchedule for DesignSchedule<'_> {
     }
 }
 
-/// Map lookups at the off-design unknowns.
+/// Map lookups at the off-design unknowns, with the vane schedules' modifiers.
 struct MapSchedule<'a> {
     maps: &'a Maps,
+    definition: &'a EngineDefinition,
     unknowns: &'a OffDesignUnknowns<f64>,
 }
 
@@ -322,16 +324,36 @@ impl StageSchedule for MapSchedule<'_> {
         inlet: &FlowStation,
     ) -> TurbofanResult<StagePoint> {
         let OffDesignUnknowns { speeds, rlines, .. } = self.unknowns;
-        let (map, speed, rline) = match stage {
-            CompressorStage::Fan => (&self.maps.fan, speeds.low, rlines.fan),
-            CompressorStage::Lpc => (&self.maps.lpc, speeds.low, rlines.lpc),
-            CompressorStage::Hpc => (&self.maps.hpc, speeds.high, rlines.hpc),
+        let d = self.definition;
+        let (map, compressor, speed, rline) = match stage {
+            CompressorStage::Fan => (&self.maps.fan, &d.fan, speeds.low, rlines.fan),
+            CompressorStage::Lpc => (&self.maps.lpc, &d.lpc, speeds.low, rlines.lpc),
+            CompressorStage::Hpc => (&self.maps.hpc, &d.hpc, speeds.high, rlines.hpc),
         };
-        let point = map.lookup(corrected_speed(inlet, speed), rline)?;
+        let corrected = corrected_speed(inlet, speed);
+        let point = map.lookup(corrected, rline)?;
+        let (pressure_ratio, flow, efficiency) = (
+            point.pressure_ratio.value,
+            point.corrected_flow.value,
+            point.efficiency.value,
+        );
+        // Fixed geometry keeps the map's values untouched (bit for bit).
+        let (pressure_ratio, flow, efficiency) = match &compressor.variable_geometry {
+            None => (pressure_ratio, flow, efficiency),
+            Some(schedule) => {
+                let design_speed = map.scalars().speed * map.map().design_point().speed;
+                variable_geometry::modified(
+                    schedule.modifiers(corrected / design_speed),
+                    pressure_ratio,
+                    flow,
+                    efficiency,
+                )
+            }
+        };
         Ok(StagePoint {
-            pressure_ratio: point.pressure_ratio.value,
-            efficiency: point.efficiency.value,
-            map_flow: Some(point.corrected_flow.value),
+            pressure_ratio,
+            efficiency,
+            map_flow: Some(flow),
         })
     }
 
@@ -716,6 +738,7 @@ impl Turbofan {
         };
         let schedule = MapSchedule {
             maps: &self.maps,
+            definition: &self.definition,
             unknowns: x,
         };
         let mode = SizingMode::OffDesign {
@@ -781,6 +804,12 @@ impl Turbofan {
     /// Net power of each spool (W; positive accelerates).
     pub(crate) fn spool_net_powers(&self, state: &CycleState) -> TurbofanResult<SpoolPair<f64>> {
         Ok(self.elements.spool_balances(state)?.map(|b| b.net_power))
+    }
+
+    /// Free-stream (and fan-face) total temperature at a flight condition, K.
+    pub(crate) fn flight_total_temperature(&self, flight: &FlightCondition) -> TurbofanResult<f64> {
+        let (free_stream, _) = flight_state(&self.model, &self.definition, flight)?;
+        Ok(free_stream.station.total_temperature())
     }
 
     /// The free stream (unit airflow) and inlet recovery at a flight condition.
