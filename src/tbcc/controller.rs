@@ -25,6 +25,10 @@ pub const THRUST_HOLD_GAIN: f64 = 10.0;
 pub const FUEL_RATE_LIMIT: f64 = 0.1;
 /// Equivalence ratio at light-off (assumed, above the usual lean limits).
 pub const LIGHT_OFF_EQUIVALENCE: f64 = 0.4;
+/// Shortfall of installed thrust below the transition's reference, as a fraction of it,
+/// beyond which the valve may wait for the ramjet (assumed: a fifth of the 5 % thrust-continuity
+/// band, above the loop's round-off).
+pub const THRUST_SHORTFALL: f64 = 0.01;
 
 /// The ramjet fuel controller's state.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -34,6 +38,9 @@ pub struct FuelController {
     reference_thrust: Option<f64>,
     lean_limit: f64,
     rich_limit: f64,
+    /// The last update asked the valve to wait ([`FuelController::valve_wait`]).
+    #[serde(default)]
+    valve_wait: bool,
 }
 
 impl FuelController {
@@ -45,12 +52,23 @@ impl FuelController {
             reference_thrust: None,
             lean_limit: parameters.lean_limit,
             rich_limit: parameters.rich_limit,
+            valve_wait: false,
         }
     }
 
     /// The commanded equivalence ratio.
     pub fn equivalence_ratio(&self) -> f64 {
         self.equivalence_ratio
+    }
+
+    /// Whether the air valve should wait: installed thrust is short of the running
+    /// transition's reference by more than [`THRUST_SHORTFALL`] with the ramjet lit, and
+    /// either its fuel is still rising (the hold catching up) or it is at its fuel limit
+    /// (rich or thermal choking) with a jet slower than the turbofan's, so that more air for
+    /// the ramjet would lower the thrust. A saturated ramjet with the faster jet needs more
+    /// air, and the valve goes on.
+    pub fn valve_wait(&self) -> bool {
+        self.valve_wait
     }
 
     /// The thrust the running transition holds, N.
@@ -62,6 +80,9 @@ impl FuelController {
     /// `installed_thrust` (N) and whose ramjet could burn at most `fuel_limit` (the
     /// equivalence ratio thermal choking or the gas tables cut the command to): the command
     /// is capped there first, so that the integral does not wind up against it.
+    /// `ramjet_jet_faster`: the ramjet's fully expanded jet is faster than the turbofan's (it
+    /// makes more thrust of each kilogram of air).
+    #[allow(clippy::too_many_arguments)]
     pub fn update(
         &mut self,
         dt: f64,
@@ -70,6 +91,7 @@ impl FuelController {
         throttle: f64,
         installed_thrust: f64,
         fuel_limit: Option<f64>,
+        ramjet_jet_faster: bool,
     ) {
         if let Some(limit) = fuel_limit {
             self.equivalence_ratio = self.equivalence_ratio.min(limit).max(self.lean_limit);
@@ -83,11 +105,16 @@ impl FuelController {
             self.reference_thrust = None;
         }
         let (lean, rich) = (self.lean_limit, self.rich_limit);
+        let upper = fuel_limit.map_or(rich, |limit| limit.min(rich));
+        self.valve_wait = false;
         self.equivalence_ratio = match (logic.ramjet_lit(), self.reference_thrust) {
             (false, _) => LIGHT_OFF_EQUIVALENCE.clamp(lean, rich),
             (true, Some(reference)) => {
                 let error = (reference - installed_thrust) / reference.abs().max(1.0);
-                self.equivalence_ratio + dt * THRUST_HOLD_GAIN * error
+                let phi = self.equivalence_ratio + dt * THRUST_HOLD_GAIN * error;
+                let saturated = phi >= upper;
+                self.valve_wait = error > THRUST_SHORTFALL && !(saturated && ramjet_jet_faster);
+                phi
             }
             (true, None) => {
                 let target = lean + throttle * (rich - lean);

@@ -14,9 +14,9 @@
 //!    share x of the critical supply S whole. The inlet dumps an excess through its
 //!    bypass doors (beyond their capacity it runs subcritical) and runs supercritical
 //!    when more is asked than it supplies.
-//! 3. Turbofan ([`crate::turbofan`]): behind the inlet's recovery Pt2/Pt0, power lever
-//!    `throttle (1 - x)` (x the valve position, so the turbofan reaches idle as the valve
-//!    closes its duct), spool speeds integrated by the rotor dynamics
+//! 3. Turbofan ([`crate::turbofan`]): behind the inlet's recovery Pt2/Pt0, at its throttle
+//!    and reheat setting through transitions too (the valve takes its share of the thrust
+//!    away, step 4), spool speeds integrated by the rotor dynamics
 //!    ([`crate::turbofan::transient`], explicit Euler: the flow balanced at a sub-step's
 //!    starting speeds gives its outputs and the accelerations); when that cannot be solved, the
 //!    steady balance with continuation re-trims the spools. Afterburner light-off waits
@@ -252,23 +252,13 @@ enum TurbofanRun {
         transient: Option<Transient>,
         last: Option<TurbofanFlow>,
     },
-    /// The lever fell to where the turbofan cannot be solved at this flight condition
-    /// (near idle at high Mach number, off the maps): its last solved flow is held until
-    /// the valve has closed its duct; the spool dynamics wait.
+    /// It could not be solved at this flight condition while the valve was closing its duct
+    /// (off the maps): its last solved flow is held until the valve has closed the duct; the
+    /// spool dynamics wait.
     Holding {
         transient: Option<Transient>,
         held: TurbofanFlow,
     },
-}
-
-/// The turbofan's power lever through a transition: it may not fall below the lowest
-/// power the turbofan was solved at once that has failed.
-#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
-struct LeverLimit {
-    /// The lever of the last sub-step solved at the lever asked for.
-    last_solved: f64,
-    /// The lowest lever allowed until the valve is back on the turbofan side.
-    floor: f64,
 }
 
 /// The turbofan's dynamic state.
@@ -281,7 +271,6 @@ struct TurbofanState {
     speeds: SpoolPair<f64>,
     /// Reheat manifold fill, 0 empty to 1 full (lit).
     afterburner_fill: f64,
-    lever: LeverLimit,
     /// The last trim that failed, until a solve succeeds or the turbofan is re-trimmed.
     failed_trim: Option<FailedTrim>,
 }
@@ -399,8 +388,7 @@ impl TurbofanState {
         }
     }
 
-    /// The turbofan at power lever `lever` (0..1, times the throttle and reheat demands)
-    /// behind `inlet`: a step of the spool dynamics `transient` of `dt` (0: the current
+    /// The turbofan at the throttle and reheat demands of `inputs` behind `inlet`: a step of the spool dynamics `transient` of `dt` (0: the current
     /// speeds), or a trim of the steady balance when there is no transient yet or its step
     /// fails; a trim that would repeat the remembered failure ([`FailedTrim::repeated_at`])
     /// gives its error at once. Errors come back as their text, the form they are reported
@@ -413,7 +401,6 @@ impl TurbofanState {
         flight: &FlightState,
         inlet: &InletSolution,
         transient: &mut Option<Transient>,
-        lever: f64,
         dt: f64,
     ) -> Result<TurbofanFlow, String> {
         let engine = &plant.turbofan;
@@ -431,8 +418,8 @@ impl TurbofanState {
             .operating_point(
                 turbofan_flight(flight),
                 PowerSetting {
-                    throttle: inputs.throttle * lever,
-                    afterburner: if lit { inputs.afterburner * lever } else { 0.0 },
+                    throttle: inputs.throttle,
+                    afterburner: if lit { inputs.afterburner } else { 0.0 },
                 },
             )
             .map_err(text)?;
@@ -476,11 +463,11 @@ impl TurbofanState {
         Ok(flow)
     }
 
-    /// The turbofan's sub-step: solved at the lever `1 - x` (x the valve position, so the
-    /// turbofan reaches idle as the valve closes its duct); `None` (with a warning) when it
-    /// cannot be. When the lever falls to where it cannot be solved, the lever is held at
-    /// the lowest power it ran at, and failing that its last solved flow is held until the
-    /// valve has closed its duct.
+    /// The turbofan's sub-step at its throttle and reheat setting, through transitions too
+    /// (the valve, not the lever, takes its share of the thrust away: [`valve_split`] scales
+    /// its flow, fuel and exhaust with the air it is given); `None` (with a warning) when it
+    /// cannot be solved. When it cannot be solved with the valve part-way, its last solved
+    /// flow is held until the valve has closed its duct.
     #[allow(clippy::too_many_arguments)]
     fn step(
         &mut self,
@@ -497,9 +484,6 @@ impl TurbofanState {
         } else {
             self.afterburner_fill = 0.0;
         }
-        if valve == 0.0 {
-            self.lever.floor = 0.0;
-        }
         if let Some(failed) = &mut self.failed_trim {
             failed.age += dt;
         }
@@ -512,26 +496,7 @@ impl TurbofanState {
             TurbofanRun::Running { transient, last } => (transient, last),
             TurbofanRun::ShutDown => (None, None),
         };
-        let lever = (1.0 - valve).max(self.lever.floor);
-        let last_solved = self.lever.last_solved;
-        let result = match self.solve(plant, inputs, flight, inlet, &mut transient, lever, dt) {
-            Err(error) if lever < last_solved => {
-                self.lever.floor = last_solved;
-                // The lever it last ran at is tried whatever failed just below it.
-                self.failed_trim = None;
-                self.solve(
-                    plant,
-                    inputs,
-                    flight,
-                    inlet,
-                    &mut transient,
-                    last_solved,
-                    dt,
-                )
-                .map_err(|_| error)
-            }
-            result => result.inspect(|_| self.lever.last_solved = lever),
-        };
+        let result = self.solve(plant, inputs, flight, inlet, &mut transient, dt);
         match (result, last) {
             (Err(error), Some(held)) if valve > 0.0 => {
                 notes.warn(|| {
@@ -595,10 +560,6 @@ impl EngineState {
                 steady: plant.design_solver.clone(),
                 speeds: plant.design_speeds,
                 afterburner_fill: 0.0,
-                lever: LeverLimit {
-                    last_solved: 1.0,
-                    floor: 0.0,
-                },
                 failed_trim: None,
             },
             fuel: FuelController::new(plant),
@@ -696,6 +657,7 @@ impl EngineState {
             inputs.throttle,
             performance.installed_thrust,
             ramjet.fuel_limit,
+            ramjet_jet_faster(flight, &split, ramjet.solution.as_ref()),
         );
         Ok(notes)
     }
@@ -718,6 +680,7 @@ impl EngineState {
                 command: inputs.command,
                 flight_mach: flight.mach,
                 tt2: flight.total_temperature,
+                valve_wait: self.fuel.valve_wait(),
             },
             schedule,
         );
@@ -952,6 +915,33 @@ fn valve_split(
         turbofan_stream,
         ramjet_entry: (valve.ramjet_lit && flowing(ramjet_flow)).then_some(flow.ramjet_duct),
     })
+}
+
+/// Whether the ramjet's fully expanded jet (its combustor exit expanded isentropically to
+/// ambient pressure) is faster than the turbofan's: with the same ram drag per kilogram of
+/// air, the faster jet makes more thrust of each kilogram the valve gives it (ideal specific
+/// thrust V_j - V0). True when the turbofan's duct does not flow; false without a ramjet
+/// solution or when a jet cannot be expanded.
+fn ramjet_jet_faster(flight: &FlightState, split: &Split, ramjet: Option<&RamjetSolution>) -> bool {
+    let jet_speed = |station: &FlowStation| {
+        station
+            .static_from_pressure(flight.ambient.pressure.min(station.total_pressure()))
+            .map(|jet| jet.velocity)
+            .ok()
+    };
+    match (ramjet, &split.turbofan_stream) {
+        (None, _) => false,
+        (Some(_), None) => true,
+        (Some(ramjet), Some(turbofan)) => {
+            match (
+                jet_speed(&ramjet.combustor_exit),
+                jet_speed(&turbofan.station),
+            ) {
+                (Some(ramjet), Some(turbofan)) => ramjet > turbofan,
+                _ => false,
+            }
+        }
+    }
 }
 
 /// Step 6, shared nozzle, with the streams that flow.

@@ -125,6 +125,10 @@ pub struct ModeInputs {
     pub flight_mach: f64,
     /// Fan-face total temperature [K].
     pub tt2: f64,
+    /// The fuel controller asks the valve to wait
+    /// ([`super::controller::FuelController::valve_wait`]: thrust short of the transition's
+    /// reference, and more air for the ramjet would not help): both engines run in parallel.
+    pub valve_wait: bool,
 }
 
 /// The sequence's state: a dynamic state of the engine, captured by FMU states.
@@ -306,8 +310,18 @@ impl ModeLogic {
             self.ignition_timer = 0.0;
         }
         // The valve turns the flow toward the ramjet once it burns (or when forced), and
-        // back toward the turbofan at once: the turbofan relights from windmill.
-        let stroke = schedule.valve_rate * dt;
+        // back toward the turbofan at once: the turbofan relights from windmill. In the
+        // automatic sequence it waits while the fuel controller asks it to (the thrust short
+        // of the transition's reference): both engines then run in parallel, the turbofan
+        // keeping its share, until the ramjet can carry more (stronger with Mach number on
+        // the way up; on the way down, until the ramjet's hold has caught up). Wang et al. 2011's first constraint ends the
+        // wait: at the fan-face temperature limit the turbofan must leave, whatever the thrust.
+        let hot = inputs.tt2 >= schedule.tt2_max;
+        let stroke = if inputs.valve_wait && !self.forced && !hot {
+            0.0
+        } else {
+            schedule.valve_rate * dt
+        };
         match self.heading {
             Heading::ToRamjet if self.ramjet_lit || self.forced => {
                 self.valve = (self.valve + stroke).min(1.0)
@@ -348,6 +362,7 @@ mod tests {
                 command,
                 flight_mach: mach,
                 tt2: 300.0,
+                valve_wait: false,
             };
             events.extend(logic.update(dt, &inputs, schedule).iter());
         }
@@ -396,6 +411,7 @@ mod tests {
             command: ModeCommand::Automatic,
             flight_mach: 2.2,
             tt2: schedule.tt2_max + 1.0,
+            valve_wait: false,
         };
         let events: Vec<_> = logic.update(0.01, &inputs, &schedule).iter().collect();
         assert_eq!(events, vec![ModeEvent::TransitionStarted]);
@@ -446,6 +462,7 @@ mod tests {
                 command: ModeCommand::Automatic,
                 flight_mach: mach,
                 tt2: 400.0,
+                valve_wait: false,
             };
             logic.update(*dt, &inputs, &schedule);
             assert!((0.0..=1.0).contains(&logic.valve_position()));
@@ -453,5 +470,34 @@ mod tests {
                 logic.turbofan_running() || logic.ramjet_lit() || logic.mode() == Mode::ShutDown
             );
         }
+    }
+
+    #[test]
+    fn the_valve_waits_while_the_thrust_is_short_unless_the_fan_face_is_hot() {
+        let schedule = ModeSchedule::default();
+        let mut logic = ModeLogic::turbofan_start();
+        fly(&mut logic, &schedule, ModeCommand::Automatic, 2.5, 1.0);
+        let valve = logic.valve_position();
+        assert!(valve > 0.0, "the valve opened once the ramjet was lit");
+        let mut inputs = ModeInputs {
+            command: ModeCommand::Automatic,
+            flight_mach: 2.5,
+            tt2: 300.0,
+            valve_wait: true,
+        };
+        for _ in 0..100 {
+            logic.update(0.01, &inputs, &schedule);
+        }
+        assert_eq!(
+            logic.valve_position(),
+            valve,
+            "both engines run in parallel"
+        );
+        inputs.tt2 = schedule.tt2_max;
+        logic.update(0.01, &inputs, &schedule);
+        assert!(
+            logic.valve_position() > valve,
+            "at the Tt2 limit the turbofan must leave"
+        );
     }
 }
