@@ -13,6 +13,10 @@
 //!   `phi = phi_lean + throttle (phi_rich - phi_lean)`, approached at the fuel valve's
 //!   rate limit [`FUEL_RATE_LIMIT`], so that the end of a transition has no step.
 //! * An unlit ramjet waits at the light-off equivalence ratio [`LIGHT_OFF_EQUIVALENCE`].
+//! * The controller tells the mode logic when the air valve must wait
+//!   ([`FuelController::valve_wait`]): thrust short of the reference by more than
+//!   [`THRUST_SHORTFALL`] while the hold catches up, or with the ramjet at its fuel limit and
+//!   the engine the valve turns toward having the slower fully expanded jet.
 
 use serde::{Deserialize, Serialize};
 
@@ -64,9 +68,9 @@ impl FuelController {
     /// Whether the air valve should wait: installed thrust is short of the running
     /// transition's reference by more than [`THRUST_SHORTFALL`] with the ramjet lit, and
     /// either its fuel is still rising (the hold catching up) or it is at its fuel limit
-    /// (rich or thermal choking) with a jet slower than the turbofan's, so that more air for
-    /// the ramjet would lower the thrust. A saturated ramjet with the faster jet needs more
-    /// air, and the valve goes on.
+    /// (rich or thermal choking) and the engine the valve turns toward has the slower jet,
+    /// so that giving it more air would lower the thrust. When that engine has the faster
+    /// jet, more air for it is what raises the thrust, and the valve goes on.
     pub fn valve_wait(&self) -> bool {
         self.valve_wait
     }
@@ -113,7 +117,8 @@ impl FuelController {
                 let error = (reference - installed_thrust) / reference.abs().max(1.0);
                 let phi = self.equivalence_ratio + dt * THRUST_HOLD_GAIN * error;
                 let saturated = phi >= upper;
-                self.valve_wait = error > THRUST_SHORTFALL && !(saturated && ramjet_jet_faster);
+                let toward_faster_jet = ramjet_jet_faster == logic.toward_ramjet();
+                self.valve_wait = error > THRUST_SHORTFALL && !(saturated && toward_faster_jet);
                 phi
             }
             (true, None) => {

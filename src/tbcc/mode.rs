@@ -5,8 +5,9 @@
 //! there); two constraints set it, the turbofan's inlet total temperature limit (transition
 //! cannot be late) and the thrust-continuity criterion (installed thrust may move by at most
 //! 10 % during the transition). During the transition the ramjet is lit and brought up while
-//! the air valve turns the inlet flow from the turbofan duct to the ramjet duct and the
-//! turbofan is throttled to idle and shut down.
+//! the air valve turns the inlet flow from the turbofan duct to the ramjet duct; the
+//! turbofan, starved of air by the valve (its flow and fuel fall with its share), is shut
+//! down once its duct is closed.
 //!
 //! This module is the sequence alone, as a state machine advanced in time:
 //!
@@ -19,7 +20,11 @@
 //!                                 M < M_tr - hysteresis (and Tt2 below its limit)
 //! ```
 //!
-//! The air valve moves at its rate limit toward the side the phase wants; the ramjet is lit
+//! The air valve moves at its rate limit toward the side the phase wants, and in the
+//! automatic sequence waits, both engines running in parallel, while the fuel controller
+//! finds the thrust short of the transition's reference and more air for the engine the
+//! valve turns toward would not raise it (where the ramjet cannot carry the turbofan's
+//! thrust); the wait ends at the fan-face temperature limit. The ramjet is lit
 //! an ignition delay after fuel is first scheduled and only at or above its ignition Mach
 //! number; the turbofan is shut down once the valve has closed its duct and relit from
 //! windmill when the reverse transition opens it again. In automatic mode the valve waits
@@ -217,6 +222,11 @@ impl ModeLogic {
     /// `transition.fraction`: progress from turbofan (0) to ramjet (1).
     pub fn transition_fraction(&self) -> f64 {
         self.valve
+    }
+
+    /// Whether the sequence heads for the ramjet (the valve opening its duct).
+    pub fn toward_ramjet(&self) -> bool {
+        self.heading == Heading::ToRamjet
     }
 
     pub fn ramjet_lit(&self) -> bool {
