@@ -126,7 +126,9 @@ def test_installed_performance_trends_along_the_climb(climbs):
     at = lambda m: np.argmin(np.abs(mach - m))  # noqa: E731
     assert thrust[at(3.0)] > thrust[at(3.75)] > thrust[at(4.5)]
     # The installed Isp of the ramjet peaks between Mach 3 and 4 and is lower at 4.5.
-    settled = ramjet & (mach >= 2.9)  # the fuel schedule has caught up after the transition
+    # The transition ends at Mach 2.85 (the valve waits while the thrust is short) and the
+    # fuel leaves the thrust hold for its schedule at 0.1 per second: caught up by Mach 3.0.
+    settled = ramjet & (mach >= 3.0)
     isp = np.where(settled, r["performance.ispInstalled"], 0.0)
     peak = mach[np.argmax(isp)]
     assert 3.0 <= peak <= 4.0, peak
