@@ -32,8 +32,16 @@ fn a_failed_trim_is_remembered_saved_with_the_state_and_retried_once_the_point_m
     let plant = Plant::build(&PlantParameters::repository_default()).expect("plant");
     let schedule = ModeSchedule::default();
     let stuck = inputs(0.0, 12_000.0);
+    // Initialization refuses the point; an engine flown into it fails its trim there.
+    let refused = EngineState::new(&plant).trim(&plant, &stuck, &schedule);
+    let message = refused
+        .expect_err("turbofan only cannot run here")
+        .to_string();
+    assert!(message.contains("control.mode = 1"), "{message}");
     let mut engine = EngineState::new(&plant);
-    let notes = engine.trim(&plant, &stuck, &schedule).expect("trim");
+    let notes = engine
+        .advance(&plant, &stuck, &schedule, 0.0)
+        .expect("evaluation");
     let warning = notes.warning.expect("the turbofan cannot be trimmed here");
     assert!(warning.contains("turbofan not solved"), "{warning}");
 

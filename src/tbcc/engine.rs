@@ -49,7 +49,7 @@ use serde::{Deserialize, Serialize};
 use super::controller::FuelController;
 use super::mode::{Mode, ModeCommand, ModeEvent, ModeEvents, ModeInputs, ModeLogic, ModeSchedule};
 use super::plant::Plant;
-use super::TbccError;
+use super::{trim, TbccError};
 use crate::error::RangeError;
 use crate::flight::FlightState;
 use crate::gas::FlowStation;
@@ -81,6 +81,11 @@ const TURBOFAN_MAX_MACH: f64 = crate::turbofan::engine::MAX_FLIGHT_MACH;
 /// bound on how long a remembered failure stands (the solver's warm start, which a failed
 /// continuation leaves part of the way, is the one thing besides the point that changes).
 pub const TRIM_RETRY_INTERVAL: f64 = 1.0;
+/// Most turbofan trims behind the inlet at initialization (each at the inlet of the
+/// demand of the one before).
+const TRIM_PASSES: usize = 10;
+/// Relative change of the turbofan's corrected demand at which the initial trims stop.
+const TRIM_DEMAND_TOLERANCE: f64 = 1e-6;
 
 /// How far the turbofan's operating point must move from a failed trim before it is tried
 /// again (assumed: a few per cent of each input's span, small against the distances over
@@ -610,19 +615,93 @@ impl EngineState {
         &self.outputs
     }
 
-    /// Settles the engine in steady state at `inputs` (initialization): the turbofan
-    /// trimmed, the afterburner lit if asked for, then one evaluation.
+    /// Settles the engine in the steady state of the mode the sequence selects at `inputs`
+    /// (initialization, [`super::trim`]): the sequence and the ramjet's fuel schedule at
+    /// their ends; a running turbofan trimmed at the throttle with the afterburner lit if
+    /// asked for, re-trimmed behind the inlet until its demand on the inlet has converged;
+    /// a shut-down one with its spools run down. When the selected mode cannot run there
+    /// (no engine burns, or the one selected cannot be solved): an error for a forced mode,
+    /// a warning in automatic.
     pub fn trim(
         &mut self,
         plant: &Plant,
         inputs: &EngineInputs,
         schedule: &ModeSchedule,
     ) -> Result<StepNotes, TbccError> {
+        let flight = FlightState::new(inputs.mach, inputs.altitude, inputs.delta_isa)?;
+        self.logic = trim::settled_sequence(inputs.command, &flight, schedule)?;
+        self.fuel = FuelController::new(plant);
+        trim::advance_fuel_schedule(
+            &mut self.fuel,
+            &self.logic,
+            inputs.throttle,
+            trim::SETTLING_TIME,
+        );
+        if !self.logic.turbofan_running() {
+            self.turbofan.run_down(plant, trim::SETTLING_TIME);
+        }
         self.turbofan.afterburner_fill = if inputs.afterburner > 0.0 { 1.0 } else { 0.0 };
-        self.turbofan.retrim();
-        // Two passes: the first sets the inlet demand the second uses.
-        self.advance(plant, inputs, schedule, 0.0)?;
-        self.advance(plant, inputs, schedule, 0.0)
+        // Each pass trims the turbofan behind the inlet of the demand of the pass before,
+        // until that demand has converged (the turbofan's corrected flow barely moves with
+        // the inlet's recovery); a shut-down one asks nothing. A pass also sets the ramjet's
+        // choking limit the next one burns at.
+        let mut demand = self.turbofan.corrected_demand();
+        let mut converged = !self.logic.turbofan_running();
+        for _ in 0..TRIM_PASSES {
+            self.turbofan.retrim();
+            self.advance_in(plant, inputs, &flight, schedule, 0.0)?;
+            let last = std::mem::replace(&mut demand, self.turbofan.corrected_demand());
+            if converged {
+                break;
+            }
+            converged = demand > 0.0 && (demand - last).abs() <= TRIM_DEMAND_TOLERANCE * demand;
+        }
+        // Thermal choking cut the ramjet's schedule from far above it, to well below the
+        // choking limit; at constant inputs the rate-limited schedule climbs back to just
+        // below that limit (where each stroke past it is cut again): approached from below in
+        // halving strokes.
+        if self.logic.ramjet_lit() {
+            let mut stroke = trim::CHOKING_APPROACH_TIME;
+            for _ in 0..trim::CHOKING_APPROACH_STEPS {
+                trim::advance_fuel_schedule(&mut self.fuel, &self.logic, inputs.throttle, stroke);
+                self.advance_in(plant, inputs, &flight, schedule, 0.0)?;
+                stroke *= 0.5;
+            }
+        }
+        let mut notes = self.advance_in(plant, inputs, &flight, schedule, 0.0)?;
+        let failed = notes.warning.clone().unwrap_or_else(|| {
+            format!("its corrected demand on the inlet did not settle in {TRIM_PASSES} trims")
+        });
+        let why = if !converged
+            || self.turbofan.corrected_demand() == 0.0 && self.logic.turbofan_running()
+        {
+            Some(format!(
+                "the turbofan cannot be trimmed at control.throttle = {} behind its inlet: {failed}",
+                inputs.throttle
+            ))
+        } else if self.logic.ramjet_lit() && self.outputs.ramjet_fuel_flow == 0.0 {
+            Some(format!("the ramjet cannot burn there: {failed}"))
+        } else {
+            None
+        };
+        if let Some(why) = why {
+            let cannot_run = trim::ModeCannotRun {
+                command: inputs.command,
+                mach: inputs.mach,
+                altitude: inputs.altitude,
+                why,
+            };
+            // A forced mode that cannot run refuses; automatic starts where a vehicle may
+            // fly it (a trajectory within the declared ranges gives outputs and a warning),
+            // with the selected engine unsolved until the flight condition lets it run.
+            if inputs.command != ModeCommand::Automatic {
+                return Err(cannot_run.into());
+            }
+            notes.warning = Some(format!(
+                "{cannot_run}; it starts without that engine's thrust"
+            ));
+        }
+        Ok(notes)
     }
 
     /// Advances by `dt` seconds (0: evaluate without moving the states) with `inputs`

@@ -5,11 +5,13 @@
 //! * [`plant`]: the sized hardware of one engine (turbofan, inlet, ramjet, nozzle).
 //! * [`controller`]: the ramjet fuel control that holds thrust through a transition.
 //! * [`engine`]: the dynamic state and the flow balance of each sub-step.
+//! * [`trim`]: the settled mode sequence and fuel schedule the engine starts in.
 
 pub mod controller;
 pub mod engine;
 pub mod mode;
 pub mod plant;
+pub mod trim;
 
 pub use engine::{EngineInputs, EngineOutputs, EngineState, StepNotes};
 pub use plant::{Plant, PlantParameters};
@@ -40,6 +42,8 @@ pub enum TbccError {
     Atmosphere(#[from] AtmosphereError),
     #[error("gas: {0}")]
     Gas(#[from] GasError),
+    #[error("{0}")]
+    ModeCannotRun(#[from] trim::ModeCannotRun),
 }
 
 impl From<FlightError> for TbccError {

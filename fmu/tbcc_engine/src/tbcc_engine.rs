@@ -359,10 +359,16 @@ impl FmuModel for TbccEngine {
         Self::flight_condition(values)?;
         let plant = self.plant(values)?;
         let inputs = Self::inputs(values)?;
+        // The steady state of the mode the sequence selects at the initial inputs; a mode
+        // that cannot run there refuses initialization, naming the condition.
         let mut engine = EngineState::new(&plant);
         let notes = engine
             .trim(&plant, &inputs, &Self::schedule(values))
-            .map_err(|e| ModelError::error(format!("engine trim at the initial inputs: {e}")))?;
+            .map_err(|e| {
+                ModelError::error(format!(
+                    "cannot start the engine at the initial inputs: {e}"
+                ))
+            })?;
         let status = Self::publish(&engine, notes, values, log);
         self.engine = Some(engine);
         Ok(status)
