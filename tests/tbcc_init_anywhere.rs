@@ -187,6 +187,8 @@ struct Worst {
     at: String,
     first: f64,
     settled: f64,
+    /// The largest deviation from the last settled value over the grid (inside a band too).
+    from_last: f64,
 }
 
 /// Runs `engine` for [`SETTLE_TIME`] at constant `inputs` in sub-steps of `sub_step`: the
@@ -359,14 +361,19 @@ fn sweep(plant: &Plant, schedule: &ModeSchedule, label: &str) -> (Vec<Worst>, Ve
                         if deviation > point_worst.0 {
                             point_worst = (deviation, output.name);
                         }
+                        let from_last = worst
+                            .from_last
+                            .max((a - b).abs() / b.abs().max(output.scale));
                         if deviation > worst.deviation || worst.at.is_empty() {
                             *worst = Worst {
                                 deviation,
                                 at: at.clone(),
                                 first: a,
                                 settled: b,
+                                from_last,
                             };
                         }
+                        worst.from_last = from_last;
                     }
                     if point_worst.0 > TOLERANCE {
                         println!(
@@ -402,9 +409,11 @@ fn sweep(plant: &Plant, schedule: &ModeSchedule, label: &str) -> (Vec<Worst>, Ve
     println!("{label}: worst first-step vs settled ({SETTLE_TIME} s) deviation per output:");
     for (output, worst) in OUTPUTS.iter().zip(&worst) {
         println!(
-            "  {:<20} {:>9.5} %  first {:.6e}  settled {:.6e}  at {}",
+            "  {:<20} {:>9.5} % off the band ({:>7.4} % off the last value)  first {:.6e}  \
+             settled {:.6e}  at {}",
             output.name,
             100.0 * worst.deviation,
+            100.0 * worst.from_last,
             worst.first,
             worst.settled,
             worst.at

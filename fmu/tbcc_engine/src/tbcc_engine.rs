@@ -357,6 +357,9 @@ impl FmuModel for TbccEngine {
         log: &Logger,
     ) -> Result<Status, ModelError> {
         Self::flight_condition(values)?;
+        // Parameters may also be set in Initialization Mode: the plant of their final values
+        // (from the shared cache when they did not change).
+        self.plant = None;
         let plant = self.plant(values)?;
         let inputs = Self::inputs(values)?;
         // The steady state of the mode the sequence selects at the initial inputs; a mode
