@@ -76,6 +76,8 @@ pub fn settled_sequence(
             command,
             flight_mach: flight.mach,
             tt2: flight.total_temperature,
+            // A settled sequence runs no transition, so nothing holds the valve.
+            valve_wait: false,
         },
         schedule,
     );
@@ -103,5 +105,6 @@ pub fn advance_fuel_schedule(
     throttle: f64,
     seconds: f64,
 ) {
-    fuel.update(seconds, logic, &ModeEvents::default(), throttle, 0.0, None);
+    // No transition runs, so which jet is faster does not matter.
+    fuel.update(seconds, logic, &ModeEvents::default(), throttle, 0.0, None, false);
 }
