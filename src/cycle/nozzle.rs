@@ -10,8 +10,11 @@
 //!   (pyCycle balances the engine's mass flow on the design throat area).
 //! * Gross thrust `Fg = Cfg [W V9 + (p9 - p_amb) A9]` (pyCycle: `Fg = Cfg Fg_ideal`;
 //!   Walsh & Fletcher, *Gas Turbine Performance*, 2nd ed., 2004, ch. 5, nozzles).
+//! * Chemistry: the sizing and the solution expand frozen products, or with shifting
+//!   equilibrium ([`crate::gas::Isentrope`]) when the gas model's chemistry is
+//!   equilibrium (pyCycle's CEA nozzle expands at equilibrium).
 
-use crate::gas::{FlowStation, GasResult, Nozzle, NozzleSolution};
+use crate::gas::{Chemistry, FlowStation, GasResult, Isentrope, Nozzle, NozzleSolution};
 
 /// Operating state of the exhaust nozzle.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -25,21 +28,24 @@ pub struct ExhaustSolution {
 }
 
 /// Design: sizes throat and exit for full expansion of `inlet` to `ambient_pressure`
-/// (Pa) and solves the nozzle so sized.
+/// (Pa) with `chemistry` and solves the nozzle so sized.
 pub fn design(
+    chemistry: Chemistry,
     inlet: &FlowStation,
     ambient_pressure: f64,
     gross_thrust_coefficient: f64,
 ) -> GasResult<(Nozzle, ExhaustSolution)> {
-    let sonic = inlet.sonic_state()?;
-    let expanded = inlet.static_from_pressure(ambient_pressure)?;
+    let isentrope = Isentrope::new(inlet, chemistry)?;
+    let sonic = isentrope.sonic_state()?;
+    let expanded = isentrope.static_from_pressure(ambient_pressure)?;
     let exit_area = expanded.flow_area(inlet.mass_flow())?;
     let throat_area = if ambient_pressure < sonic.pressure {
         sonic.flow_area(inlet.mass_flow())?
     } else {
         exit_area
     };
-    let nozzle = Nozzle::new(throat_area, exit_area, gross_thrust_coefficient)?;
+    let nozzle =
+        Nozzle::new(throat_area, exit_area, gross_thrust_coefficient)?.with_chemistry(chemistry);
     let solution = off_design(&nozzle, inlet, ambient_pressure)?;
     Ok((nozzle, solution))
 }

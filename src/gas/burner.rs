@@ -37,7 +37,7 @@
 //! flow is the table's HP inverse. The exit station carries the frozen gas of f2 at that
 //! temperature for the elements downstream.
 
-use super::equilibrium::{EquilibriumError, EquilibriumFuel, EquilibriumTable};
+use super::equilibrium::{shared_table, EquilibriumFuel, EquilibriumTable};
 use super::error::{GasError, GasResult};
 use super::model::{Chemistry, GasModel};
 use super::station::FlowStation;
@@ -263,17 +263,6 @@ impl Burner {
         )?;
         Ok(BurnerSolution { fuel_flow, exit })
     }
-}
-
-/// The shared Jet-A equilibrium table.
-fn shared_table() -> GasResult<&'static EquilibriumTable> {
-    EquilibriumTable::jet_a().map_err(|e| match e {
-        EquilibriumError::OutOfRange(range) => GasError::OutOfRange(range),
-        EquilibriumError::NotConverged { iterations } => GasError::NoConvergence {
-            quantity: "equilibrium table",
-            residual: iterations as f64,
-        },
-    })
 }
 
 /// Absolute enthalpy of the stream `station` at equilibrium at its total state, J/kg.

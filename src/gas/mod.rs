@@ -35,7 +35,7 @@ pub use burner::{Burner, BurnerSolution};
 pub use duct::DuctExit;
 pub use error::{GasError, GasResult};
 pub use model::{Chemistry, Fuel, GasModel};
-pub use nozzle::{Nozzle, NozzleRegime, NozzleSolution};
+pub use nozzle::{Isentrope, Nozzle, NozzleRegime, NozzleSolution};
 pub use shock::{MaxDeflection, ShockSolution};
 pub use station::{FlowBranch, FlowStation, StaticState};
 pub use thermo::{Gas, GasKind, REFERENCE_TEMPERATURE};

@@ -18,8 +18,19 @@
 //! the subsonic flow for pb), not the inlet station's mass flow: a cycle solver
 //! drives the difference to zero. Gross thrust
 //! `F = Cfg [W V9 + (p9 - pb) A9]`, thrust coefficient `C_F = [W V9 + (p9 - pb) A9]/(pt A8)`.
+//!
+//! Chemistry ([`Nozzle::with_chemistry`]): frozen products by default (the station's
+//! gas); with [`Chemistry::Equilibrium`] the expansion follows the isentrope with
+//! shifting equilibrium ([`Isentrope`], [`ShiftingIsentrope`]): throat at the
+//! equilibrium sonic point, exit at the area ratio, for the unchoked, over-, under- and
+//! design-expanded regimes. The pressure that puts a normal shock at the exit is that of
+//! the frozen shock at the equilibrium exit Mach number, and a shock standing in the
+//! divergent part is solved with frozen products (the shock's own chemistry is not
+//! modelled; sized nozzles run choked and near design, where the shock does not occur).
 
+use super::equilibrium::ShiftingIsentrope;
 use super::error::{GasError, GasResult};
+use super::model::Chemistry;
 use super::shock::normal_shock;
 use super::solve::illinois;
 use super::station::{FlowBranch, FlowStation, StaticState};
@@ -49,6 +60,58 @@ pub struct Nozzle {
     throat_area: f64,
     exit_area: f64,
     gross_thrust_coefficient: f64,
+    chemistry: Chemistry,
+}
+
+/// The isentrope of a stream's total state, frozen or with shifting equilibrium: the
+/// relations nozzle sizing and solution need.
+#[derive(Debug, Clone, Copy)]
+pub enum Isentrope {
+    /// The station's frozen gas.
+    Frozen(FlowStation),
+    /// Shifting equilibrium at the station's fuel-air ratio.
+    Shifting(ShiftingIsentrope),
+}
+
+impl Isentrope {
+    /// The isentrope of `station` with `chemistry`.
+    pub fn new(station: &FlowStation, chemistry: Chemistry) -> GasResult<Isentrope> {
+        Ok(match chemistry {
+            Chemistry::Frozen => Isentrope::Frozen(*station),
+            Chemistry::Equilibrium => Isentrope::Shifting(ShiftingIsentrope::new(station)?),
+        })
+    }
+
+    /// Static state at M = 1.
+    pub fn sonic_state(&self) -> GasResult<StaticState> {
+        match self {
+            Isentrope::Frozen(station) => station.sonic_state(),
+            Isentrope::Shifting(isentrope) => isentrope.sonic_state(),
+        }
+    }
+
+    /// Static state at static pressure `pressure` (Pa).
+    pub fn static_from_pressure(&self, pressure: f64) -> GasResult<StaticState> {
+        match self {
+            Isentrope::Frozen(station) => station.static_from_pressure(pressure),
+            Isentrope::Shifting(isentrope) => isentrope.static_from_pressure(pressure),
+        }
+    }
+
+    /// Static state where `mass_flow` (kg/s) passes through `area` (m^2) on `branch`.
+    pub fn static_from_area(
+        &self,
+        mass_flow: f64,
+        area: f64,
+        branch: FlowBranch,
+    ) -> GasResult<StaticState> {
+        match self {
+            Isentrope::Frozen(station) => station
+                .with_mass_flow(mass_flow)?
+                .static_from_area(area, branch),
+            Isentrope::Shifting(isentrope) => isentrope.static_from_area(mass_flow, area, branch),
+        }
+    }
 }
 
 /// Solution of a nozzle at one operating point.
@@ -96,7 +159,18 @@ impl Nozzle {
             throat_area,
             exit_area,
             gross_thrust_coefficient,
+            chemistry: Chemistry::Frozen,
         })
+    }
+
+    /// This nozzle expanding with `chemistry` (frozen by default; module notes).
+    pub fn with_chemistry(self, chemistry: Chemistry) -> Nozzle {
+        Nozzle { chemistry, ..self }
+    }
+
+    /// Chemistry of the expansion.
+    pub fn chemistry(&self) -> Chemistry {
+        self.chemistry
     }
 
     /// Throat area A8, m^2.
@@ -117,6 +191,14 @@ impl Nozzle {
     pub fn solve(&self, inlet: &FlowStation, back_pressure: f64) -> GasResult<NozzleSolution> {
         let pt = inlet.total_pressure();
         RangeError::check("nozzle back pressure, Pa", back_pressure, 0.0, pt)?;
+        if let Isentrope::Shifting(isentrope) = Isentrope::new(inlet, self.chemistry)? {
+            return self.solve_shifting(&isentrope, inlet, back_pressure);
+        }
+        self.solve_frozen(inlet, back_pressure)
+    }
+
+    fn solve_frozen(&self, inlet: &FlowStation, back_pressure: f64) -> GasResult<NozzleSolution> {
+        let pt = inlet.total_pressure();
         let (a8, a9) = (self.throat_area, self.exit_area);
         let sonic = inlet.sonic_state()?;
         let choked_flow = inlet.with_mass_flow(sonic.mass_flux * a8)?;
@@ -147,17 +229,53 @@ impl Nozzle {
                 back_pressure,
             );
         }
-        let mismatch = (supersonic_exit.pressure - back_pressure) / supersonic_exit.pressure;
-        let regime = if mismatch.abs() <= DESIGN_PRESSURE_TOLERANCE {
-            NozzleRegime::Design
-        } else if mismatch < 0.0 {
-            NozzleRegime::OverExpanded
-        } else {
-            NozzleRegime::UnderExpanded
-        };
         Ok(self.finish(
-            regime,
+            expanded_regime(supersonic_exit.pressure, back_pressure),
             &choked_flow,
+            sonic,
+            supersonic_exit,
+            pt,
+            None,
+            back_pressure,
+        ))
+    }
+
+    /// [`Nozzle::solve`] with shifting equilibrium along `isentrope` (module notes).
+    fn solve_shifting(
+        &self,
+        isentrope: &ShiftingIsentrope,
+        inlet: &FlowStation,
+        back_pressure: f64,
+    ) -> GasResult<NozzleSolution> {
+        let pt = inlet.total_pressure();
+        let (a8, a9) = (self.throat_area, self.exit_area);
+        let sonic = isentrope.sonic_state()?;
+        let choked_flow = sonic.mass_flux * a8;
+        let subsonic_exit = isentrope.static_from_area(choked_flow, a9, FlowBranch::Subsonic)?;
+        if back_pressure >= subsonic_exit.pressure {
+            let exit = isentrope.static_from_pressure(back_pressure)?;
+            let flow = exit.mass_flux * a9;
+            let throat = isentrope.static_from_area(flow, a8, FlowBranch::Subsonic)?;
+            return Ok(self.finish(
+                NozzleRegime::Unchoked,
+                &inlet.with_mass_flow(flow)?,
+                throat,
+                exit,
+                pt,
+                None,
+                back_pressure,
+            ));
+        }
+        let supersonic_exit =
+            isentrope.static_from_area(choked_flow, a9, FlowBranch::Supersonic)?;
+        let frozen_choked = inlet.with_mass_flow(choked_flow)?;
+        let exit_shock = normal_shock(&frozen_choked, supersonic_exit.mach)?;
+        if back_pressure > exit_shock.downstream_static.pressure {
+            return self.solve_frozen(inlet, back_pressure);
+        }
+        Ok(self.finish(
+            expanded_regime(supersonic_exit.pressure, back_pressure),
+            &frozen_choked,
             sonic,
             supersonic_exit,
             pt,
@@ -241,5 +359,18 @@ impl Nozzle {
             gross_thrust: self.gross_thrust_coefficient * ideal_gross_thrust,
             thrust_coefficient: ideal_gross_thrust / (flow.total_pressure() * self.throat_area),
         }
+    }
+}
+
+/// Regime of a choked nozzle with a supersonic exit at `exit_pressure` into
+/// `back_pressure`.
+fn expanded_regime(exit_pressure: f64, back_pressure: f64) -> NozzleRegime {
+    let mismatch = (exit_pressure - back_pressure) / exit_pressure;
+    if mismatch.abs() <= DESIGN_PRESSURE_TOLERANCE {
+        NozzleRegime::Design
+    } else if mismatch < 0.0 {
+        NozzleRegime::OverExpanded
+    } else {
+        NozzleRegime::UnderExpanded
     }
 }

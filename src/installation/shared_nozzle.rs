@@ -30,12 +30,17 @@
 //! area, below by the stream area at the mixing plane (the section does not converge).
 //! With one stream flowing the mixing is the identity (`p_m = p8`, `A*_m = A8` for a
 //! choked throat) and the result is that stream's own nozzle of throat A8 and exit A9.
+//!
+//! Chemistry: the mixing is written on the frozen merged gas; the mixed stream's
+//! expansion (its sonic area, the full-expansion area and the nozzle) follows the
+//! gas model's chemistry, with shifting equilibrium when that is equilibrium
+//! ([`crate::gas::Isentrope`]).
 
 use super::InstallationError;
 use crate::cycle::merge::merged_gas;
 use crate::error::RangeError;
 use crate::gas::{
-    FlowBranch, FlowStation, GasError, GasModel, Nozzle, NozzleSolution, StaticState,
+    FlowBranch, FlowStation, GasError, GasModel, Isentrope, Nozzle, NozzleSolution, StaticState,
 };
 
 /// Relative excess of flow over the choked flow of a throat still taken as choked.
@@ -175,9 +180,11 @@ impl SharedNozzle {
         let mixed = FlowStation::from_static(gas, mass_flow, mixing_pressure, temperature, mach)?;
         let mixed_static = mixed.static_from_pressure(mixing_pressure)?;
         let mixed_area = mixed_static.flow_area(mass_flow)?;
-        let effective_throat_area = mixed.choked_area()?;
+        let chemistry = self.gas_model.chemistry();
+        let isentrope = Isentrope::new(&mixed, chemistry)?;
+        let effective_throat_area = isentrope.sonic_state()?.flow_area(mass_flow)?;
         let back_pressure = ambient_pressure.min(mixed.total_pressure());
-        let full_expansion = mixed.static_from_pressure(back_pressure)?;
+        let full_expansion = isentrope.static_from_pressure(back_pressure)?;
         let p = &self.parameters;
         let full_expansion_area = if full_expansion.mach > 1.0 {
             full_expansion.flow_area(mass_flow)?
@@ -190,6 +197,7 @@ impl SharedNozzle {
             .max(inflow_area.min(largest))
             .max(effective_throat_area);
         let nozzle = Nozzle::new(effective_throat_area, exit_area, p.gross_thrust_coefficient)?
+            .with_chemistry(chemistry)
             .solve(&mixed, back_pressure)?;
         Ok(SharedNozzleSolution {
             mixing_pressure,

@@ -27,7 +27,8 @@
 //! * Variable convergent-divergent nozzle 4-9: throat set to pass the flow choked at
 //!   station 4, exit area for full expansion to ambient pressure up to a largest area
 //!   ratio (default 12), [`crate::gas::Nozzle`] with gross thrust coefficient `C_fg`
-//!   (default 0.98).
+//!   (default 0.98); sized and solved with shifting equilibrium when the gas model's
+//!   chemistry is equilibrium ([`crate::gas::Isentrope`]).
 //! * Thrust: `F = F_g - W_0 V_0`, fuel consumption `TSFC = W_f / F`, specific impulse
 //!   `I_sp = F / (W_f g0)` (Mattingly, *Elements of Propulsion*, AIAA 2006, ramjet cycle analysis, the
 //!   non-ideal ramjet cycle these are tested against).
@@ -35,7 +36,8 @@
 use crate::error::RangeError;
 use crate::gas::duct::{rayleigh_choking_heat, rayleigh_heat_addition, MIN_DUCT_INLET_MACH};
 use crate::gas::{
-    Burner, FlowBranch, FlowStation, GasError, GasModel, Nozzle, NozzleSolution, StaticState,
+    Burner, FlowBranch, FlowStation, GasError, GasModel, Isentrope, Nozzle, NozzleSolution,
+    StaticState,
 };
 
 /// Standard gravity for specific impulse, m/s^2.
@@ -272,10 +274,12 @@ impl Ramjet {
             Err(GasError::OutOfRange(_)) => None,
             Err(other) => return Err(other.into()),
         };
-        let nozzle_throat_area = combustor_exit.choked_area()?;
-        let full_expansion = combustor_exit
-            .static_from_pressure(ambient_pressure.min(combustor_exit.total_pressure()))?;
-        let sonic = combustor_exit.sonic_state()?;
+        let chemistry = self.gas_model.chemistry();
+        let isentrope = Isentrope::new(&combustor_exit, chemistry)?;
+        let sonic = isentrope.sonic_state()?;
+        let nozzle_throat_area = sonic.flow_area(combustor_exit.mass_flow())?;
+        let back_pressure = ambient_pressure.min(combustor_exit.total_pressure());
+        let full_expansion = isentrope.static_from_pressure(back_pressure)?;
         let area_ratio = if full_expansion.mach > 1.0 {
             (sonic.mass_flux / full_expansion.mass_flux).min(p.max_nozzle_area_ratio)
         } else {
@@ -287,10 +291,8 @@ impl Ramjet {
             nozzle_exit_area,
             p.nozzle_gross_thrust_coefficient,
         )?
-        .solve(
-            &combustor_exit,
-            ambient_pressure.min(combustor_exit.total_pressure()),
-        )?;
+        .with_chemistry(chemistry)
+        .solve(&combustor_exit, back_pressure)?;
         let ram_drag = air_flow * flight_velocity;
         let net_thrust = nozzle.gross_thrust - ram_drag;
         let (thrust_specific_fuel_consumption, specific_impulse) =

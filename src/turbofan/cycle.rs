@@ -452,6 +452,7 @@ impl Elements {
             |afterburner, area| afterburner.off_design(model, &mixer_duct.total, reheat, area),
         )?;
         let (nozzle, exhaust) = nozzle::design(
+            model.chemistry(),
             &afterburner.exit.total,
             free_stream.static_pressure,
             self.gross_thrust_coefficient,

@@ -27,14 +27,17 @@
 
 pub mod data;
 mod gibbs;
+pub mod isentrope;
 pub mod reactants;
 pub mod species;
 mod state;
 pub mod table;
 
+pub use isentrope::ShiftingIsentrope;
 pub use gibbs::{equilibrate_hp, equilibrate_sp, equilibrate_tp};
 pub use reactants::{EquilibriumFuel, Reactants, MAX_FUEL_AIR_RATIO};
 pub use state::EquilibriumState;
+pub(crate) use table::shared_table;
 pub use table::{EquilibriumTable, TableGrid, TabulatedState};
 
 use crate::error::RangeError;

@@ -22,6 +22,7 @@ use std::sync::OnceLock;
 use super::reactants::{EquilibriumFuel, Reactants};
 use super::{equilibrate_tp, EquilibriumError, EquilibriumState};
 use crate::error::RangeError;
+use crate::gas::error::{GasError, GasResult};
 
 /// Grid of the table: the node values of T (K), log10 p (Pa) and f, each ascending.
 #[derive(Debug, Clone, PartialEq)]
@@ -325,4 +326,16 @@ impl EquilibriumTable {
         }
         Ok(state)
     }
+}
+
+/// The shared Jet-A table ([`EquilibriumTable::jet_a`]) with its build failure as a
+/// [`GasError`], for the gas-dynamics elements.
+pub(crate) fn shared_table() -> GasResult<&'static EquilibriumTable> {
+    EquilibriumTable::jet_a().map_err(|e| match e {
+        EquilibriumError::OutOfRange(range) => GasError::OutOfRange(range),
+        EquilibriumError::NotConverged { iterations } => GasError::NoConvergence {
+            quantity: "equilibrium table",
+            residual: iterations as f64,
+        },
+    })
 }
