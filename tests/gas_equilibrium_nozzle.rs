@@ -71,12 +71,20 @@ fn equilibrium_sonic_point_carries_the_largest_mass_flux() {
     let mut worst = 0.0f64;
     for (tt, pt, f) in [
         (900.0, 1e5, 0.01),
+        (1300.0, 3e5, 0.025),
         (1900.0, 3e5, 0.045),
         (2500.0, 1e5, 0.066),
     ] {
         let isentrope = ShiftingIsentrope::new(&station(tt, pt, f)).unwrap();
         let sonic = isentrope.sonic_state().unwrap();
         assert!((sonic.mach - 1.0).abs() < 1e-8, "M* {}", sonic.mach);
+        let frozen = station(tt, pt, f).sonic_state().unwrap();
+        println!(
+            "Tt {tt} K, pt {pt} Pa, f {f}: sonic mass flux {:+.3} %, p* {:+.3} %, T* {:+.2} K (equilibrium - frozen)",
+            100.0 * (sonic.mass_flux / frozen.mass_flux - 1.0),
+            100.0 * (sonic.pressure / frozen.pressure - 1.0),
+            sonic.temperature - frozen.temperature
+        );
         let largest = (0..=400)
             .map(|i| {
                 let p = pt * (0.4 + 0.001 * i as f64);

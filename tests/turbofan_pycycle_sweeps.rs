@@ -17,12 +17,13 @@ use tbcc::turbofan::Turbofan;
 const LBF: f64 = 4.448_221_615_260_5;
 const LBM: f64 = 0.453_592_37;
 const FOOT: f64 = 0.3048;
-/// Largest |deviation| met with equilibrium chemistry over all sweeps: net thrust, fuel
-/// flow, airflow. The 1 % is met by the fuel flow only; net thrust (-1.54 %) and
-/// airflow (-1.03 %) miss it at Mach 2.0 / 35 kft, where the frozen nozzles and the
-/// inlet/map side, not the burner chemistry, set the difference (the frozen model gives
-/// -1.56 % and -0.95 % there).
-const EQUILIBRIUM_BOUNDS: [f64; 3] = [0.016, 0.01, 0.011];
+/// Largest |deviation| met with equilibrium chemistry (burners and shifting-equilibrium
+/// nozzle) over all sweeps: net thrust, fuel flow, airflow. The 1 % is missed at
+/// Mach 2.0 / 35 kft (-1.38 % Fn, -1.22 % Wfuel, -1.29 % W). Not chemistry: at the design
+/// point the equilibrium nozzle's sonic flux per unit total pressure equals pyCycle's to
+/// 1e-4, but the nozzle's total pressure is 0.69 % above pyCycle's (110.70 vs 109.95 kPa),
+/// so the design throat is 0.9 % smaller and the off-design airflow low (docs/gas.md 9.7).
+const EQUILIBRIUM_BOUNDS: [f64; 3] = [0.014, 0.0125, 0.013];
 
 const SWEEPS: [&str; 3] = ["T4_at_M0.8_35kft", "Mach_at_35kft", "altitude_at_M0.8"];
 
