@@ -121,10 +121,17 @@ fn nozzle_sized_at_equilibrium_runs_at_design_and_recovers_recombination() {
             nozzle::design(Chemistry::Equilibrium, &inlet, ambient, 0.98).unwrap();
         assert_eq!(sized.chemistry(), Chemistry::Equilibrium);
         assert_eq!(shifting.flow.regime, NozzleRegime::Design);
-        assert!(shifting.flow_residual.abs() < 1e-8, "{}", shifting.flow_residual);
+        assert!(
+            shifting.flow_residual.abs() < 1e-8,
+            "{}",
+            shifting.flow_residual
+        );
         assert!((shifting.flow.exit.pressure / ambient - 1.0).abs() < 1e-6);
         let gain = shifting.flow.gross_thrust / frozen.flow.gross_thrust - 1.0;
-        println!("Tt {tt} K, f {f}: equilibrium gross thrust {:+.2} % of frozen", 100.0 * gain);
+        println!(
+            "Tt {tt} K, f {f}: equilibrium gross thrust {:+.2} % of frozen",
+            100.0 * gain
+        );
         assert!(gain > gain_low && gain < gain_high, "Tt {tt}: {gain}");
         // The same nozzle off design: unchoked above the subsonic exit pressure, a shock
         // in the divergent part (solved frozen) between it and the sonic pressure,
@@ -134,7 +141,9 @@ fn nozzle_sized_at_equilibrium_runs_at_design_and_recovers_recombination() {
             .static_from_area(inlet.mass_flow(), sized.exit_area(), FlowBranch::Subsonic)
             .unwrap();
         let pt = inlet.total_pressure();
-        let unchoked = sized.solve(&inlet, 0.5 * (subsonic_exit.pressure + pt)).unwrap();
+        let unchoked = sized
+            .solve(&inlet, 0.5 * (subsonic_exit.pressure + pt))
+            .unwrap();
         assert_eq!(unchoked.regime, NozzleRegime::Unchoked);
         assert!(unchoked.mass_flow < inlet.mass_flow());
         assert!(unchoked.exit.mach < 1.0 && unchoked.throat.mach < 1.0);

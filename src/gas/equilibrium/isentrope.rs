@@ -26,11 +26,11 @@
 
 use super::table::shared_table;
 use super::EquilibriumTable;
+use crate::error::RangeError;
 use crate::gas::error::{GasError, GasResult};
 use crate::gas::solve::illinois;
 use crate::gas::species::UNIVERSAL_GAS_CONSTANT;
 use crate::gas::station::{FlowBranch, FlowStation, StaticState};
-use crate::error::RangeError;
 
 /// Tolerance of the pressure roots, in ln p.
 const LOG_PRESSURE_TOLERANCE: f64 = 1e-11;

@@ -33,8 +33,8 @@ pub mod species;
 mod state;
 pub mod table;
 
-pub use isentrope::ShiftingIsentrope;
 pub use gibbs::{equilibrate_hp, equilibrate_sp, equilibrate_tp};
+pub use isentrope::ShiftingIsentrope;
 pub use reactants::{EquilibriumFuel, Reactants, MAX_FUEL_AIR_RATIO};
 pub use state::EquilibriumState;
 pub(crate) use table::shared_table;
