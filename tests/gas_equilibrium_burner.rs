@@ -142,4 +142,11 @@ fn fixed_climb_with_equilibrium_chemistry_runs_and_differs_from_frozen() {
     }
     // Dissociation absorbs heat, so the equilibrium burners need more fuel somewhere.
     assert!(largest_fuel_change > 1e-4, "{largest_fuel_change}");
+    // Ramjet mode at the rich limit: the same fuel to 0.5 % (phi 1 is inside the table),
+    // and the shifting-equilibrium nozzle returns most of the dissociation energy.
+    for (a, b) in frozen.iter().zip(&equilibrium).filter(|(a, _)| a[3] == 2.0) {
+        let (thrust, fuel) = (b[1] / a[1] - 1.0, b[2] / a[2] - 1.0);
+        assert!(fuel.abs() < 5e-3, "Mach {}: fuel {fuel}", a[0]);
+        assert!(thrust.abs() < 0.02, "Mach {}: thrust {thrust}", a[0]);
+    }
 }

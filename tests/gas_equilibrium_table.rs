@@ -128,3 +128,16 @@ fn table_rejects_states_outside_its_grid() {
     };
     assert!(EquilibriumTable::new(&EquilibriumFuel::JET_A, descending).is_err());
 }
+
+/// The rich limit phi = 1 computed as phi f_st by the frozen gas model lands on the
+/// table's last node up to round-off and is accepted (it was refused one ulp above it).
+#[test]
+fn stoichiometric_fuel_air_ratio_from_the_frozen_model_is_inside_the_table() {
+    let table = EquilibriumTable::jet_a().unwrap();
+    let f = tbcc::gas::GasModel::thermally_perfect_jet_a().stoichiometric_fuel_air_ratio();
+    for phi in [1.0, 1.0 - 1e-15, 1.0 + 1e-14] {
+        let state = table.state_tp(2500.0, 3e5, phi * f).unwrap();
+        assert!(state.enthalpy.is_finite());
+    }
+    assert!(table.state_tp(2500.0, 3e5, 1.001 * f).is_err());
+}

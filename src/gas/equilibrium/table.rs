@@ -24,6 +24,10 @@ use super::{equilibrate_tp, EquilibriumError, EquilibriumState};
 use crate::error::RangeError;
 use crate::gas::error::{GasError, GasResult};
 
+/// Relative excess over the last fuel-air ratio node accepted as that node (round-off of
+/// the stoichiometric ratio computed by another path, e.g. phi f_st at phi = 1).
+const FUEL_AIR_RATIO_ROUND_OFF: f64 = 1e-12;
+
 /// Grid of the table: the node values of T (K), log10 p (Pa) and f, each ascending.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TableGrid {
@@ -187,7 +191,13 @@ impl EquilibriumTable {
             10f64.powf(p_max),
         )?;
         let (f_min, f_max) = axis_range(&self.grid.fuel_air_ratio);
-        RangeError::check("fuel-air ratio", fuel_air_ratio, f_min, f_max)?;
+        // phi f_st computed at phi = 1 may land an ulp above the last node.
+        RangeError::check(
+            "fuel-air ratio",
+            fuel_air_ratio,
+            f_min,
+            f_max * (1.0 + FUEL_AIR_RATIO_ROUND_OFF),
+        )?;
         let (j, wp) = cell(pressure.log10(), &self.grid.log10_pressure);
         let (k, wf) = cell(fuel_air_ratio, &self.grid.fuel_air_ratio);
         Ok([
