@@ -253,7 +253,7 @@
     <ScalarVariable name="limits.overTemperature" valueReference="57" description="The running turbofan's fan-face temperature is above limits.Tt2Max or its Tt4 above the definition's limit" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="gas.chemistry" valueReference="58" description="Burner chemistry of the turbofan's burner and afterburner and the ramjet combustor: 0 frozen complete-combustion products (fast), 1 chemical equilibrium (NASA CEA method, tabulated; built on first use, about 1 s; the nozzles still expand frozen products, which understates ramjet thrust: docs/gas.md 9.8)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gas.chemistry" valueReference="58" description="Chemistry of the turbofan's burner and afterburner, the ramjet combustor and the nozzles: 0 frozen complete-combustion products (fast), 1 chemical equilibrium (NASA CEA method, tabulated; built on first use, about 1 s): equilibrium burner exits, nozzles expanding with shifting equilibrium (docs/gas.md 9.7)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
   </ModelVariables>

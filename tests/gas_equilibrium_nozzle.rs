@@ -208,3 +208,37 @@ fn ramjet_thrust_frozen_and_at_equilibrium() {
         }
     }
 }
+
+/// The combined engine with equilibrium chemistry trims where the turbofan's nozzle throat
+/// (sized with shifting equilibrium) feeds the shared nozzle, whose throat state must use
+/// the same isentrope (a frozen one found that throat 1e-6 too small for its flow).
+#[test]
+fn combined_engine_with_equilibrium_trims_on_the_ground_and_in_flight() {
+    use tbcc::tbcc::mode::{ModeCommand, ModeSchedule};
+    use tbcc::tbcc::{EngineInputs, EngineState, Plant, PlantParameters};
+    let plant = Plant::build(&PlantParameters {
+        chemistry: Chemistry::Equilibrium,
+        ..PlantParameters::repository_default()
+    })
+    .unwrap();
+    for (mach, altitude, afterburner) in [
+        (0.0, 0.0, 0.0),
+        (0.8, 0.0, 0.0),
+        (0.3, 0.0, 1.0),
+        (2.0, 12_500.0, 1.0),
+    ] {
+        let inputs = EngineInputs {
+            mach,
+            altitude,
+            delta_isa: 0.0,
+            throttle: 1.0,
+            afterburner,
+            command: ModeCommand::Automatic,
+        };
+        let mut engine = EngineState::new(&plant);
+        engine
+            .trim(&plant, &inputs, &ModeSchedule::default())
+            .unwrap_or_else(|e| panic!("Mach {mach}, {altitude} m: {e}"));
+        assert!(engine.outputs().installed_thrust.is_finite());
+    }
+}

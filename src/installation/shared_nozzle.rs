@@ -31,16 +31,18 @@
 //! With one stream flowing the mixing is the identity (`p_m = p8`, `A*_m = A8` for a
 //! choked throat) and the result is that stream's own nozzle of throat A8 and exit A9.
 //!
-//! Chemistry: the mixing is written on the frozen merged gas; the mixed stream's
-//! expansion (its sonic area, the full-expansion area and the nozzle) follows the
-//! gas model's chemistry, with shifting equilibrium when that is equilibrium
-//! ([`crate::gas::Isentrope`]).
+//! Chemistry: each stream's throat state and its expansion to p_m, and the mixed stream's
+//! expansion (its sonic area, the full-expansion area and the nozzle), follow the gas
+//! model's chemistry, with shifting equilibrium when that is equilibrium
+//! ([`crate::gas::Isentrope`]: the throat areas the turbofan sizes that way are then
+//! choked exactly); the mixing itself is written on the frozen merged gas.
 
 use super::InstallationError;
 use crate::cycle::merge::merged_gas;
 use crate::error::RangeError;
 use crate::gas::{
-    FlowBranch, FlowStation, GasError, GasModel, Isentrope, Nozzle, NozzleSolution, StaticState,
+    Chemistry, FlowBranch, FlowStation, GasError, GasModel, Isentrope, Nozzle, NozzleSolution,
+    StaticState,
 };
 
 /// Relative excess of flow over the choked flow of a throat still taken as choked.
@@ -149,12 +151,13 @@ impl SharedNozzle {
         if streams.is_empty() {
             return Err(InstallationError::NoNozzleFlow);
         }
+        let chemistry = self.gas_model.chemistry();
         let mut mixing_pressure = f64::INFINITY;
         for stream in &streams {
-            mixing_pressure = mixing_pressure.min(throat_state(stream)?.pressure);
+            mixing_pressure = mixing_pressure.min(throat_state(stream, chemistry)?.pressure);
         }
         let at_mixing = |s: Option<NozzleStream>| {
-            s.map(|s| s.station.static_from_pressure(mixing_pressure))
+            s.map(|s| Isentrope::new(&s.station, chemistry)?.static_from_pressure(mixing_pressure))
                 .transpose()
         };
         let (turbofan_at_mixing, ramjet_at_mixing) = (at_mixing(turbofan)?, at_mixing(ramjet)?);
@@ -180,7 +183,6 @@ impl SharedNozzle {
         let mixed = FlowStation::from_static(gas, mass_flow, mixing_pressure, temperature, mach)?;
         let mixed_static = mixed.static_from_pressure(mixing_pressure)?;
         let mixed_area = mixed_static.flow_area(mass_flow)?;
-        let chemistry = self.gas_model.chemistry();
         let isentrope = Isentrope::new(&mixed, chemistry)?;
         let effective_throat_area = isentrope.sonic_state()?.flow_area(mass_flow)?;
         let back_pressure = ambient_pressure.min(mixed.total_pressure());
@@ -214,19 +216,24 @@ impl SharedNozzle {
     }
 }
 
-/// Static state of `stream` at its own throat: sonic when its flow fills the throat's
-/// choked flow, else the subsonic state on the throat area.
-fn throat_state(stream: &NozzleStream) -> Result<StaticState, InstallationError> {
+/// Static state of `stream` at its own throat, expanding with `chemistry`: sonic when its
+/// flow fills the throat's choked flow, else the subsonic state on the throat area.
+fn throat_state(
+    stream: &NozzleStream,
+    chemistry: Chemistry,
+) -> Result<StaticState, InstallationError> {
     RangeError::check("stream throat area, m^2", stream.throat_area, 1e-9, 1e4)?;
-    match stream
-        .station
-        .static_from_area(stream.throat_area, FlowBranch::Subsonic)
-    {
+    let isentrope = Isentrope::new(&stream.station, chemistry)?;
+    match isentrope.static_from_area(
+        stream.station.mass_flow(),
+        stream.throat_area,
+        FlowBranch::Subsonic,
+    ) {
         Ok(state) => Ok(state),
         Err(GasError::AreaBelowChoked { area, choked_area })
             if choked_area <= area * (1.0 + CHOKED_TOLERANCE) =>
         {
-            Ok(stream.station.sonic_state()?)
+            Ok(isentrope.sonic_state()?)
         }
         Err(other) => Err(other.into()),
     }

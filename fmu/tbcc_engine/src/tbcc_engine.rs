@@ -83,7 +83,7 @@ fmi_export::variable_table! {
         ModeCurrent => Variable::integer("mode.current", "0 turbofan, 1 transition, 2 ramjet, 3 shut down").output().range(0.0, 3.0),
         TransitionFraction => Variable::real("transition.fraction", "Progress of the transition: air-valve position from the turbofan (0) to the ramjet (1) side").output().range(0.0, 1.0).unit("1"),
         LimitsOverTemperature => Variable::boolean("limits.overTemperature", "The running turbofan's fan-face temperature is above limits.Tt2Max or its Tt4 above the definition's limit").output(),
-        GasChemistry => Variable::integer("gas.chemistry", "Burner chemistry of the turbofan's burner and afterburner and the ramjet combustor: 0 frozen complete-combustion products (fast), 1 chemical equilibrium (NASA CEA method, tabulated; built on first use, about 1 s; the nozzles still expand frozen products, which understates ramjet thrust: docs/gas.md 9.8)").parameter(0).range(0.0, 1.0),
+        GasChemistry => Variable::integer("gas.chemistry", "Chemistry of the turbofan's burner and afterburner, the ramjet combustor and the nozzles: 0 frozen complete-combustion products (fast), 1 chemical equilibrium (NASA CEA method, tabulated; built on first use, about 1 s): equilibrium burner exits, nozzles expanding with shifting equilibrium (docs/gas.md 9.7)").parameter(0).range(0.0, 1.0),
     }
 }
 
