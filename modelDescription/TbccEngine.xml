@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TbccEngine" guid="{d3e20e3a-de95-75ea-107b-7519c7819c77}" description="Turbine-based combined-cycle engine (parallel turbofan and ramjet sharing a mixed-compression inlet and a nozzle): installed performance for vehicle trajectory simulation" version="0.1.0" generationTool="tbcc FMI export layer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TbccEngine" guid="{0b4f3440-39f7-2357-3c05-0ad6db2c4dca}" description="Turbine-based combined-cycle engine (parallel turbofan and ramjet sharing a mixed-compression inlet and a nozzle): installed performance for vehicle trajectory simulation" version="0.1.0" generationTool="tbcc FMI export layer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TbccEngine" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">

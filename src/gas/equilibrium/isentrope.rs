@@ -34,6 +34,8 @@ use crate::gas::station::{FlowBranch, FlowStation, StaticState};
 
 /// Tolerance of the pressure roots, in ln p.
 const LOG_PRESSURE_TOLERANCE: f64 = 1e-11;
+/// Half-width in ln p of the first bracket about the frozen guess (2 %).
+const GUESS_BRACKET: f64 = 0.02;
 /// Step in ln p of the search for the supersonic bracket (a pressure ratio of 4).
 const SUPERSONIC_SEARCH_STEP: f64 = std::f64::consts::LN_2 * 2.0;
 /// Pressure ratio p/pt below which the sonic point is sought no further (the frozen
@@ -53,6 +55,10 @@ pub struct ShiftingIsentrope {
     entropy: f64,
     /// The station's sensible total enthalpy (frozen scale), J/kg.
     sensible_total_enthalpy: f64,
+    /// The station itself: its frozen isentrope gives the starting guesses.
+    frozen: FlowStation,
+    /// The equilibrium sonic state, solved once.
+    sonic: StaticState,
 }
 
 impl ShiftingIsentrope {
@@ -65,14 +71,46 @@ impl ShiftingIsentrope {
             station.total_pressure(),
             station.fuel_air_ratio(),
         )?;
-        Ok(ShiftingIsentrope {
+        let mut isentrope = ShiftingIsentrope {
             table,
             fuel_air_ratio: station.fuel_air_ratio(),
             total_pressure: station.total_pressure(),
             total_enthalpy: total.enthalpy,
             entropy: total.entropy,
             sensible_total_enthalpy: station.total_enthalpy(),
-        })
+            frozen: *station,
+            sonic: station.static_state_unchecked(station.total_temperature()),
+        };
+        isentrope.sonic = isentrope.solve_sonic_state()?;
+        Ok(isentrope)
+    }
+
+    /// Root in ln p of `residual` by Illinois: first on a bracket of half-width
+    /// [`GUESS_BRACKET`] about `guess` (the frozen isentrope's answer, usually within a
+    /// few per cent), clipped to `(low, high)`; else on the bracket `fallback` finds.
+    fn log_pressure_root(
+        &self,
+        quantity: &'static str,
+        mut residual: impl FnMut(f64) -> GasResult<f64>,
+        guess: Option<f64>,
+        (low, high): (f64, f64),
+        fallback: impl FnOnce() -> GasResult<(f64, f64)>,
+    ) -> GasResult<f64> {
+        if let Some(guess) = guess.filter(|g| g.is_finite()) {
+            let (a, b) = (
+                (guess - GUESS_BRACKET).max(low),
+                (guess + GUESS_BRACKET).min(high),
+            );
+            if a < b {
+                let (fa, fb) = (residual(a)?, residual(b)?);
+                if fa * fb <= 0.0 {
+                    return illinois(quantity, residual, a, fa, b, fb, LOG_PRESSURE_TOLERANCE);
+                }
+            }
+        }
+        let (a, b) = fallback()?;
+        let (fa, fb) = (residual(a)?, residual(b)?);
+        illinois(quantity, residual, a, fa, b, fb, LOG_PRESSURE_TOLERANCE)
     }
 
     /// Lowest static pressure the table reaches, Pa.
@@ -119,32 +157,51 @@ impl ShiftingIsentrope {
 
     /// The equilibrium sonic state (V = a), the throat of a choked nozzle.
     pub fn sonic_state(&self) -> GasResult<StaticState> {
+        Ok(self.sonic)
+    }
+
+    fn solve_sonic_state(&self) -> GasResult<StaticState> {
         let pt = self.total_pressure;
         let low = (LOWEST_SONIC_PRESSURE_RATIO * pt).max(self.lowest_pressure());
-        let excess = |log_p: f64| -> GasResult<f64> {
-            let state = self.at_log_pressure(log_p)?;
-            Ok(state.mach - 1.0)
-        };
-        let (a, b) = (low.ln(), pt.ln());
-        let (fa, fb) = (excess(a)?, -1.0);
-        if fa <= 0.0 {
-            return Err(GasError::OutOfRange(RangeError {
-                quantity: "sonic pressure (shifting equilibrium), Pa",
-                value: low,
-                min: low,
-                max: pt,
-            }));
-        }
-        let log_p = illinois(
-            "equilibrium sonic pressure",
-            excess,
-            a,
-            fa,
-            b,
-            fb,
-            LOG_PRESSURE_TOLERANCE,
-        )?;
+        let excess = |log_p: f64| -> GasResult<f64> { Ok(self.at_log_pressure(log_p)?.mach - 1.0) };
+        let limits = (low.ln(), pt.ln());
+        let guess = self.frozen.sonic_state().ok().map(|s| s.pressure.ln());
+        let log_p =
+            self.log_pressure_root("equilibrium sonic pressure", excess, guess, limits, || {
+                if excess(limits.0)? <= 0.0 {
+                    return Err(GasError::OutOfRange(RangeError {
+                        quantity: "sonic pressure (shifting equilibrium), Pa",
+                        value: low,
+                        min: low,
+                        max: pt,
+                    }));
+                }
+                Ok(limits)
+            })?;
         self.at_log_pressure(log_p)
+    }
+
+    /// A ln p on the supersonic side where the mass flux is below `flux`: steps down by
+    /// [`SUPERSONIC_SEARCH_STEP`] from the throat; the table's lowest pressure or
+    /// temperature ends the search with an error naming the largest area ratio reached.
+    fn supersonic_floor(&self, flux: f64, area: f64, choked_area: f64) -> GasResult<f64> {
+        let lowest = self.lowest_pressure().ln();
+        let mut log_p = self.sonic.pressure.ln();
+        loop {
+            log_p = (log_p - SUPERSONIC_SEARCH_STEP).max(lowest);
+            let state = self.at_log_pressure(log_p)?;
+            if state.mass_flux < flux {
+                return Ok(log_p);
+            }
+            if log_p <= lowest {
+                return Err(GasError::OutOfRange(RangeError {
+                    quantity: "area ratio (shifting equilibrium, table pressure range)",
+                    value: area / choked_area,
+                    min: 1.0,
+                    max: self.sonic.mass_flux / state.mass_flux,
+                }));
+            }
+        }
     }
 
     /// Static state where `mass_flow` (kg/s) passes through `area` (m^2) on `branch`.
@@ -158,7 +215,7 @@ impl ShiftingIsentrope {
     ) -> GasResult<StaticState> {
         RangeError::check_positive("flow area, m^2", area)?;
         RangeError::check_positive("mass flow, kg/s", mass_flow)?;
-        let sonic = self.sonic_state()?;
+        let sonic = self.sonic;
         let choked_area = mass_flow / sonic.mass_flux;
         if area < choked_area * (1.0 - 1e-9) {
             return Err(GasError::AreaBelowChoked { area, choked_area });
@@ -170,39 +227,31 @@ impl ShiftingIsentrope {
         let surplus = |log_p: f64| -> GasResult<f64> {
             Ok(self.at_log_pressure(log_p)?.mass_flux / flux - 1.0)
         };
-        let (mut near_log_p, mut near) = (sonic.pressure.ln(), sonic.mass_flux / flux - 1.0);
-        let (far_log_p, far) = match branch {
-            FlowBranch::Subsonic => (self.total_pressure.ln(), -1.0),
-            FlowBranch::Supersonic => {
-                // Step down in pressure until the flux falls below the target; the
-                // table's lowest pressure or temperature ends the search.
-                let lowest = self.lowest_pressure().ln();
-                loop {
-                    let next = (near_log_p - SUPERSONIC_SEARCH_STEP).max(lowest);
-                    let value = surplus(next)?;
-                    if value < 0.0 {
-                        break (next, value);
-                    }
-                    if next <= lowest {
-                        return Err(GasError::OutOfRange(RangeError {
-                            quantity: "area ratio (shifting equilibrium, table pressure range)",
-                            value: area / choked_area,
-                            min: 1.0,
-                            max: area / ((value + 1.0) * choked_area),
-                        }));
-                    }
-                    (near_log_p, near) = (next, value);
-                }
-            }
+        // The frozen state at the same A/A* as the starting guess.
+        let guess = self.frozen.choked_mass_flux().ok().and_then(|frozen_flux| {
+            let frozen_area = area * (mass_flow / frozen_flux) / choked_area;
+            self.frozen
+                .with_mass_flow(mass_flow)
+                .and_then(|f| f.static_from_area(frozen_area, branch))
+                .ok()
+                .map(|state| state.pressure.ln())
+        });
+        let sonic_log_p = sonic.pressure.ln();
+        let limits = match branch {
+            FlowBranch::Subsonic => (sonic_log_p, self.total_pressure.ln()),
+            FlowBranch::Supersonic => (self.lowest_pressure().ln(), sonic_log_p),
         };
-        let log_p = illinois(
+        let log_p = self.log_pressure_root(
             "pressure at a flow area (shifting equilibrium)",
             surplus,
-            near_log_p,
-            near,
-            far_log_p,
-            far,
-            LOG_PRESSURE_TOLERANCE,
+            guess,
+            limits,
+            || match branch {
+                FlowBranch::Subsonic => Ok(limits),
+                FlowBranch::Supersonic => {
+                    Ok((self.supersonic_floor(flux, area, choked_area)?, sonic_log_p))
+                }
+            },
         )?;
         self.at_log_pressure(log_p)
     }
