@@ -116,9 +116,10 @@ fn nozzle_sized_at_equilibrium_runs_at_design_and_recovers_recombination() {
     ] {
         let inlet = station(tt, 4e5, f);
         let ambient = 2e4;
-        let (_, frozen) = nozzle::design(Chemistry::Frozen, &inlet, ambient, 0.98).unwrap();
+        let (_, frozen) =
+            nozzle::design_with_chemistry(Chemistry::Frozen, &inlet, ambient, 0.98).unwrap();
         let (sized, shifting) =
-            nozzle::design(Chemistry::Equilibrium, &inlet, ambient, 0.98).unwrap();
+            nozzle::design_with_chemistry(Chemistry::Equilibrium, &inlet, ambient, 0.98).unwrap();
         assert_eq!(sized.chemistry(), Chemistry::Equilibrium);
         assert_eq!(shifting.flow.regime, NozzleRegime::Design);
         assert!(

@@ -28,8 +28,22 @@ pub struct ExhaustSolution {
 }
 
 /// Design: sizes throat and exit for full expansion of `inlet` to `ambient_pressure`
-/// (Pa) with `chemistry` and solves the nozzle so sized.
+/// (Pa) with frozen products and solves the nozzle so sized.
 pub fn design(
+    inlet: &FlowStation,
+    ambient_pressure: f64,
+    gross_thrust_coefficient: f64,
+) -> GasResult<(Nozzle, ExhaustSolution)> {
+    design_with_chemistry(
+        Chemistry::Frozen,
+        inlet,
+        ambient_pressure,
+        gross_thrust_coefficient,
+    )
+}
+
+/// [`design`] expanding with `chemistry`.
+pub fn design_with_chemistry(
     chemistry: Chemistry,
     inlet: &FlowStation,
     ambient_pressure: f64,

@@ -451,7 +451,7 @@ impl Elements {
             |afterburner, mach| afterburner.design(model, &mixer_duct.total, reheat, mach),
             |afterburner, area| afterburner.off_design(model, &mixer_duct.total, reheat, area),
         )?;
-        let (nozzle, exhaust) = nozzle::design(
+        let (nozzle, exhaust) = nozzle::design_with_chemistry(
             model.chemistry(),
             &afterburner.exit.total,
             free_stream.static_pressure,
