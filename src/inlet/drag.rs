@@ -19,7 +19,11 @@
 //!     `D_sub = W V1 cos(delta_k) - W_g V_k cos(delta_k) - (W - W_g) V0 + (p1 - p_k) A_L`
 //!     with W the captured flow, W_g the flow of the tube reaching the lip through the
 //!     external compression and state 1 the subsonic state of W on A_L cos(delta_k)
-//!     behind a normal shock at M_k. In subsonic flight (k = free stream, A_L = A_c) this
+//!     behind a normal shock at M_k. The balance is referred to the same balance at
+//!     `W = W_g` (no spillage), so that it vanishes with the spilled flow: without that,
+//!     the lip-plane approximation left a residue of about 1.2 kN at the point where the
+//!     bypass doors' capacity is first exceeded, a step in thrust (issue 14). In subsonic
+//!     flight the reference balance is zero. In subsonic flight (k = free stream, A_L = A_c) this
 //!     is the classical `D_add = W (V1 - V0) + (p1 - p0) A_c` (Sibulkin, "Theoretical
 //!     and experimental investigation of additive drag", NACA report, NACA archive
 //!     NID 5856).
@@ -41,7 +45,7 @@
 //!   doors dump air at the engine-face total pressure. Air that cannot leave (plenum
 //!   total pressure not above p0) loses all its ram momentum, `D = W V0`.
 
-use super::{Inlet, InletError, InletSolution, COWL_SHOCK};
+use super::{smoothstep, Inlet, InletError, InletSolution, COWL_SHOCK};
 use crate::error::RangeError;
 use crate::gas::shock::normal_shock;
 use crate::gas::{FlowBranch, FlowStation, GasError, StaticState};
@@ -86,15 +90,7 @@ pub struct InstallationDrag {
 /// `mach` (see the module notes).
 pub fn lip_suction_factor(mach: f64) -> f64 {
     let (low, high) = LIP_SUCTION_FADE;
-    let x = if mach >= high {
-        1.0
-    } else if mach > low {
-        (mach - low) / (high - low)
-    } else {
-        0.0
-    };
-    let smooth = x * x * (3.0 - 2.0 * x);
-    SUBSONIC_LIP_SUCTION_FACTOR + (1.0 - SUBSONIC_LIP_SUCTION_FACTOR) * smooth
+    SUBSONIC_LIP_SUCTION_FACTOR + (1.0 - SUBSONIC_LIP_SUCTION_FACTOR) * smoothstep(mach, low, high)
 }
 
 /// Spillage drag of `solution`, an operating point of `inlet`.
@@ -122,24 +118,32 @@ pub fn spillage_drag(inlet: &Inlet, solution: &InletSolution) -> Result<Spillage
             (system.oblique[COWL_SHOCK - 1], COWL_SHOCK)
         };
         let flow_angle: f64 = system.deflections[..ramps].iter().sum();
-        let stream = lip_zone.station.with_mass_flow(captured)?;
-        let behind = if lip_zone.state.mach > 1.0 {
-            normal_shock(&stream, lip_zone.state.mach)?.downstream
-        } else {
-            stream
-        };
+        let cosine = flow_angle.cos();
         let lip_area = trace.lip_plane_height.max(f64::MIN_POSITIVE) * capture_area;
-        let lip_state =
-            match behind.static_from_area(lip_area * flow_angle.cos(), FlowBranch::Subsonic) {
+        // Momentum and pressure of `flow` on the lip plane behind a normal shock at M_k,
+        // less the same flow's in the last ramp zone and the spilled rest's free-stream
+        // momentum.
+        let lip_balance = |flow: f64| -> Result<f64, InletError> {
+            let stream = lip_zone.station.with_mass_flow(flow)?;
+            let behind = if lip_zone.state.mach > 1.0 {
+                normal_shock(&stream, lip_zone.state.mach)?.downstream
+            } else {
+                stream
+            };
+            let lip_state = match behind.static_from_area(lip_area * cosine, FlowBranch::Subsonic) {
                 Ok(state) => state,
                 Err(GasError::AreaBelowChoked { .. }) => behind.sonic_state()?,
                 Err(other) => return Err(other.into()),
             };
-        let cosine = flow_angle.cos();
-        captured * lip_state.velocity * cosine
-            - reaching_lip * lip_zone.state.velocity * cosine
-            - (captured - reaching_lip) * solution.free_stream_static.velocity
-            + (lip_state.pressure - lip_zone.state.pressure) * lip_area
+            Ok(flow * lip_state.velocity * cosine
+                - reaching_lip * lip_zone.state.velocity * cosine
+                - (flow - reaching_lip) * solution.free_stream_static.velocity
+                + (lip_state.pressure - lip_zone.state.pressure) * lip_area)
+        };
+        // Referred to the same balance without spillage (W = W_g), which is zero in
+        // subsonic flight and would be zero behind the ramp shocks if the compressed layer
+        // filled the lip plane exactly: the additive drag vanishes with the spilled flow.
+        lip_balance(captured)? - lip_balance(reaching_lip)?
     } else {
         0.0
     };

@@ -46,7 +46,23 @@
 //!   the bypass can absorb: the terminal shock is expelled to the lip (recovery of the
 //!   ramp shocks plus a normal shock at the last ramp zone) and the excess spills. A
 //!   mixed-compression inlet above `schedule_start_mach` cannot hold that: it is flagged
-//!   as unstarted. In subsonic flight a lower demand simply spills ahead of the lip.
+//!   as unstarted.
+//! * Spillage or bypass, one rule at every Mach number: of the excess of supply over
+//!   demand the bypass doors take the share `s(M0)` (up to their capacity) and the rest
+//!   spills ahead of the lip. `s` rises as a cubic smoothstep (C1) from 0 at Mach 0.7 to
+//!   1 at Mach 1 ([`BYPASS_OPENING_MACH`]). Below Mach 0.7 spillage is the cheap way to
+//!   shed flow: the subsonic spillage drag is largely recovered as suction on the cowl
+//!   lip, while dumped air loses its ram momentum. Through the transonic range the lip
+//!   suction fades and the spillage drag rises steeply (Seddon & Goldsmith, *Intake
+//!   Aerodynamics*, 2nd ed., 1999, on spillage drag and its lip suction; Fradenburgh &
+//!   Wyatt, NACA TN 3004, 1953, sharp lips), so the doors take the excess over; from
+//!   Mach 1 the inlet holds its terminal shock at the throat and spills only what the
+//!   doors cannot take, the same subcritical operation behind a detached normal shock
+//!   (at Mach 1 the ramps are flat and that shock is the free stream's, so the subsonic
+//!   and supersonic spillage meet). Mass-flow ratio, spillage, bypass flow and their
+//!   drags are therefore continuous through Mach 1 (the former model let no bypass flow
+//!   subsonic and all of it supersonic: a 6.4 % thrust step at Mach 1, issue 14). The
+//!   share is an engineering schedule of the door control, not a measured one.
 
 pub mod design;
 pub mod drag;
@@ -71,6 +87,16 @@ pub const CORRECTED_FLOW_REFERENCE_PRESSURE: f64 = 101_325.0;
 pub const CORRECTED_FLOW_REFERENCE_TEMPERATURE: f64 = 288.15;
 /// Relative mismatch of demand and supply taken as critical operation.
 const CRITICAL_TOLERANCE: f64 = 1e-9;
+/// Flight Mach numbers between which the bypass doors take over the excess flow from
+/// the spillage (see the module notes): shut below the first, fully in use from the
+/// second, where the inlet holds its terminal shock.
+pub const BYPASS_OPENING_MACH: (f64, f64) = (0.7, 1.0);
+
+/// Cubic smoothstep of `x` between `low` and `high`: 0 below, 1 above, C1 between.
+pub fn smoothstep(x: f64, low: f64, high: f64) -> f64 {
+    let t = ((x - low) / (high - low)).clamp(0.0, 1.0);
+    t * t * (3.0 - 2.0 * t)
+}
 
 /// Why an inlet solution could not be computed.
 #[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
@@ -363,6 +389,14 @@ impl Inlet {
         (p.bleed_fraction_per_mach * (mach - 1.0)).min(p.max_bleed_fraction)
     }
 
+    /// Share of the excess of supply over demand that the bypass doors take (up to
+    /// their capacity) at flight Mach `mach`; the rest spills ahead of the lip (see the
+    /// module notes).
+    pub fn bypass_share(&self, mach: f64) -> f64 {
+        let (low, high) = BYPASS_OPENING_MACH;
+        smoothstep(mach, low, high)
+    }
+
     /// Solves the inlet at `flight` for the engines' `demand`.
     pub fn solve(
         &self,
@@ -434,16 +468,15 @@ impl Inlet {
         if let EngineDemand::CorrectedFlow(corrected) = demand {
             let critical_pt2 = critical_shock_recovery * pi_d * pt0;
             let wanted = demanded_flow(corrected, critical_pt2);
-            let bypass_limit = if supersonic {
-                p.bypass_capacity * geometric_capture_flow
-            } else {
-                0.0
-            };
+            let bypass_limit = p.bypass_capacity * geometric_capture_flow;
+            let share = self.bypass_share(mach);
+            // The doors take their share of the excess, up to their capacity.
+            let bypassed = |engine_flow: f64| (share * (supply - engine_flow)).min(bypass_limit);
             if wanted > supply * (1.0 + CRITICAL_TOLERANCE) {
                 let pt2 = supply * corrected_per_physical / corrected;
                 operating.regime = OperatingRegime::Supercritical;
                 operating.shock_recovery = pt2 / (pi_d * pt0);
-            } else if wanted >= supply - bypass_limit - CRITICAL_TOLERANCE * supply {
+            } else if supply - wanted - bypassed(wanted) <= CRITICAL_TOLERANCE * supply {
                 operating.engine_flow = wanted;
                 operating.bypass_flow = (supply - wanted).max(0.0);
             } else if supersonic {
@@ -451,18 +484,16 @@ impl Inlet {
                 operating.regime = OperatingRegime::Subcritical;
                 operating.shock_recovery = expelled_recovery;
                 operating.engine_flow = demanded_flow(corrected, expelled_recovery * pi_d * pt0);
-                operating.bypass_flow = bypass_limit;
+                operating.bypass_flow = bypassed(operating.engine_flow).max(0.0);
                 operating.expelled = true;
             } else {
                 operating.regime = OperatingRegime::Subcritical;
                 operating.engine_flow = wanted;
+                operating.bypass_flow = bypassed(wanted);
             }
         }
-        let captured_flow = if supersonic {
-            (operating.engine_flow + operating.bypass_flow) / (1.0 - bleed_fraction)
-        } else {
-            operating.engine_flow
-        };
+        let captured_flow =
+            (operating.engine_flow + operating.bypass_flow) / (1.0 - bleed_fraction);
         let bleed_flow = captured_flow * bleed_fraction;
         let total_pressure_recovery = operating.shock_recovery * pi_d;
         let free_stream = unit_stream.with_mass_flow(captured_flow)?;

@@ -1,0 +1,120 @@
+//! The inlet without steps in flight Mach number (issue 14 item 3): at a fixed corrected-flow
+//! demand the engine-face recovery, the flows and the installation drag (spillage + bleed +
+//! bypass, as a coefficient on q0 A_c) change by bounded amounts between Mach numbers 0.001
+//! apart from Mach 0.3 to 4.5 on the 50 kPa path, through Mach 1 (subsonic spillage to
+//! supersonic capture) and the start of the ramp schedule. Demands from 30 % to 110 % of the
+//! critical supply at Mach 1, with the default bypass capacity and the plant's (0.35). The
+//! only jump allowed is the unstart of the mixed-compression inlet (subcritical above the
+//! schedule start, where the bypass cannot take the excess), reported separately.
+
+use tbcc::flight::FlightState;
+use tbcc::inlet::drag::installation_drag;
+use tbcc::inlet::{EngineDemand, Inlet, InletParameters, InletSolution};
+use tbcc::installation::constant_dynamic_pressure_altitude;
+
+/// Mach step of the sweep.
+const MACH_STEP: f64 = 0.001;
+/// Largest change of the drag coefficient D/(q0 A_c) per Mach step (a slope of 5 per unit
+/// Mach number).
+const MAX_DRAG_COEFFICIENT_STEP: f64 = 5e-3;
+/// Largest change of the recovery and of the flows over the critical supply per Mach step.
+const MAX_FRACTION_STEP: f64 = 5e-3;
+
+fn solve(inlet: &Inlet, mach: f64, demand: f64) -> InletSolution {
+    let altitude = constant_dynamic_pressure_altitude(mach, 50e3).unwrap();
+    let flight = FlightState::new(mach, altitude, 0.0).unwrap();
+    inlet
+        .solve(&flight, EngineDemand::CorrectedFlow(demand))
+        .unwrap()
+}
+
+/// Drag coefficient, recovery and flow fractions of one point.
+fn figures(inlet: &Inlet, solution: &InletSolution) -> [f64; 4] {
+    let drag = installation_drag(inlet, solution).unwrap().total;
+    let free = &solution.free_stream_static;
+    let q = 0.5 * free.density * free.velocity * free.velocity;
+    let area = inlet.parameters().capture_area;
+    // Flows over the critical supply of the same flight condition, which (unlike the
+    // capture-area flow) does not vanish at low Mach numbers.
+    let reference_flow = inlet
+        .solve(&solution.flight, EngineDemand::Critical)
+        .unwrap()
+        .engine_flow;
+    [
+        drag / (q * area),
+        solution.total_pressure_recovery,
+        solution.engine_flow / reference_flow,
+        solution.captured_flow / reference_flow,
+    ]
+}
+
+#[test]
+fn inlet_figures_are_continuous_in_flight_mach_number() {
+    const NAMES: [&str; 4] = [
+        "drag coefficient",
+        "recovery",
+        "engine flow ratio",
+        "captured flow ratio",
+    ];
+    let mut failures = Vec::new();
+    for bypass_capacity in [InletParameters::default().bypass_capacity, 0.35] {
+        let inlet = Inlet::new(
+            tbcc::gas::GasModel::thermally_perfect_jet_a(),
+            InletParameters {
+                bypass_capacity,
+                ..InletParameters::default()
+            },
+        )
+        .unwrap();
+        let sonic_supply = {
+            let altitude = constant_dynamic_pressure_altitude(1.0, 50e3).unwrap();
+            let flight = FlightState::new(1.0, altitude, 0.0).unwrap();
+            inlet
+                .solve(&flight, EngineDemand::Critical)
+                .unwrap()
+                .engine_corrected_flow
+        };
+        for fraction in [0.3, 0.5, 0.65, 0.8, 0.9, 1.0, 1.1] {
+            let demand = fraction * sonic_supply;
+            let mut worst = [(0.0, 0.0); 4];
+            let mut unstarts = 0;
+            let mut previous = solve(&inlet, 0.3, demand);
+            for k in 1..=4200 {
+                let mach = 0.3 + MACH_STEP * f64::from(k);
+                let solution = solve(&inlet, mach, demand);
+                if solution.unstart != previous.unstart {
+                    unstarts += 1;
+                } else {
+                    let (a, b) = (figures(&inlet, &previous), figures(&inlet, &solution));
+                    for (j, w) in worst.iter_mut().enumerate() {
+                        let change = (b[j] - a[j]).abs();
+                        if change > w.0 {
+                            *w = (change, mach);
+                        }
+                    }
+                }
+                previous = solution;
+            }
+            println!(
+                "bypass capacity {bypass_capacity}, demand {fraction} of the Mach-1 supply: \
+                 unstart changes {unstarts}"
+            );
+            for (j, (change, mach)) in worst.iter().enumerate() {
+                println!("  largest {} step {change:.2e} at Mach {mach:.3}", NAMES[j]);
+                let bound = if j == 0 {
+                    MAX_DRAG_COEFFICIENT_STEP
+                } else {
+                    MAX_FRACTION_STEP
+                };
+                if *change > bound {
+                    failures.push(format!(
+                        "capacity {bypass_capacity} demand {fraction}: {} steps by {change:.2e} \
+                         at Mach {mach:.3}",
+                        NAMES[j]
+                    ));
+                }
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
