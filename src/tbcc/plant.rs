@@ -41,9 +41,11 @@ pub const SIZING_DYNAMIC_PRESSURE: f64 = 50_000.0;
 pub const SIZING_COMBUSTOR_ENTRY_MACH: f64 = 0.15;
 /// Largest fraction of the captured flow the bypass doors dump: the turbofan, which fills
 /// the inlet at the sizing point, takes up to about 30 % less than the inlet supplies
-/// between Mach 1.5 and 2.5 on the default climb (the doors of the over/under inlet
-/// dump it; with less the inlet would unstart there).
-const BYPASS_CAPACITY: f64 = 0.35;
+/// between Mach 1.5 and 2.5 on the default climb at full power and up to about half less
+/// at part throttle (the doors of the over/under inlet dump it; with less the inlet
+/// unstarts there, a step in installed thrust: 0.35 left steps of 3-24 % on the climbs of
+/// tests/tbcc_no_steps.rs, issue 14). 0.5 is the largest the inlet model accepts.
+const BYPASS_CAPACITY: f64 = 0.5;
 
 /// What the hardware is built from (the FMU's structural parameters).
 #[derive(Debug, Clone, PartialEq)]
