@@ -13,7 +13,9 @@ use tbcc::inlet::drag::{
     bleed_drag, bypass_drag, installation_drag, lip_suction_factor, spillage_drag,
     DEFAULT_BLEED_EXIT_ANGLE, DEFAULT_BYPASS_EXIT_ANGLE,
 };
-use tbcc::inlet::{EngineDemand, Inlet, InletParameters, InletSolution, RAMP_SHOCKS};
+use tbcc::inlet::{
+    EngineDemand, Inlet, InletParameters, InletSolution, OperatingRegime, RAMP_SHOCKS,
+};
 
 fn solve(inlet: &Inlet, mach: f64, altitude: f64, demand: EngineDemand) -> InletSolution {
     let flight = FlightState::new(mach, altitude, 0.0).unwrap();
@@ -143,23 +145,43 @@ fn subsonic_additive_drag_tends_to_the_incompressible_limit() {
 
 #[test]
 fn expelled_shock_spillage_grows_with_the_spilled_flow() {
+    // Above a demand the doors and the over-turned first ramp can match the inlet stays
+    // started (critical, or supercritical where the over-turned ramp's capture falls just
+    // below the demand); below it, it unstarts and spills more, and costs more, the
+    // less the engines take.
     let inlet = Inlet::default_thermally_perfect().unwrap();
     for (mach, altitude) in [(3.0, 18_000.0), (4.5, 25_000.0)] {
         let critical = solve(&inlet, mach, altitude, EngineDemand::Critical);
         let w2c = critical.engine_corrected_flow;
         let mut previous = -1.0;
-        for fraction in [0.8, 0.6, 0.4, 0.2] {
+        let mut unstarted = 0;
+        for step in 0..=16 {
+            let fraction = 0.8 - 0.05 * f64::from(step);
             let s = solve(
                 &inlet,
                 mach,
                 altitude,
                 EngineDemand::CorrectedFlow(fraction * w2c),
             );
-            assert!(s.unstart);
+            if !s.unstart {
+                assert_eq!(
+                    unstarted, 0,
+                    "M {mach} {fraction}: restarted at a lower demand"
+                );
+                assert_ne!(
+                    s.regime,
+                    OperatingRegime::Subcritical,
+                    "M {mach} {fraction}"
+                );
+                continue;
+            }
+            unstarted += 1;
             let drag = spillage_drag(&inlet, &s).unwrap();
             assert!(drag.drag > previous, "M {mach} {fraction}: {drag:?}");
             previous = drag.drag;
         }
+        println!("M {mach}: {unstarted} of 17 demands from 80 % down to 0 % unstart");
+        assert!(unstarted >= 2, "M {mach}: {unstarted} unstarted demands");
     }
 }
 

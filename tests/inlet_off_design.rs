@@ -248,22 +248,42 @@ fn regimes_follow_the_corrected_flow_demand() {
         (bypassed.captured_flow - critical.captured_flow).abs() < 1e-9 * critical.captured_flow
     );
 
-    // Far too low: the terminal shock is expelled, the inlet unstarts and spills.
-    let low = solve(
+    // Half the demand: more than the doors can dump; the first ramp turns beyond its
+    // schedule until the shocks ahead of the lip spill the rest, and the shock stays
+    // critical (started).
+    let matched = solve(
         &inlet,
         mach,
         altitude,
         EngineDemand::CorrectedFlow(0.5 * w2c),
     );
+    assert_eq!(matched.regime, OperatingRegime::Critical);
+    assert!(!matched.unstart && !matched.terminal_shock_expelled);
+    assert!(matched.shock_system.deflections[0] > critical.shock_system.deflections[0]);
+    let capacity = inlet.parameters().bypass_capacity;
+    assert!(
+        (matched.bypass_flow - capacity * matched.geometric_capture_flow).abs()
+            < 1e-6 * matched.bypass_flow
+    );
+    assert!(matched.captured_flow < critical.captured_flow);
+    assert!((matched.engine_corrected_flow / (0.5 * w2c) - 1.0).abs() < 1e-9);
+
+    // Far too low: the over-turned ramp cannot match it; the terminal shock is expelled,
+    // the inlet unstarts and spills.
+    let low = solve(
+        &inlet,
+        mach,
+        altitude,
+        EngineDemand::CorrectedFlow(0.1 * w2c),
+    );
     assert_eq!(low.regime, OperatingRegime::Subcritical);
     assert!(low.unstart && low.terminal_shock_expelled);
     assert!(low.shock_recovery < critical.shock_recovery);
     assert!(
-        (low.shock_recovery - critical.shock_system.expelled_shock_recovery().unwrap()).abs()
-            < 1e-12
+        (low.shock_recovery - low.shock_system.expelled_shock_recovery().unwrap()).abs() < 1e-12
     );
     assert!(low.captured_flow < critical.captured_flow);
-    assert!((low.engine_corrected_flow / (0.5 * w2c) - 1.0).abs() < 1e-12);
+    assert!((low.engine_corrected_flow / (0.1 * w2c) - 1.0).abs() < 1e-12);
 
     // Subsonic flight: a low demand spills ahead of the lip, nothing unstarts; a high one
     // chokes the throat (supercritical).

@@ -63,6 +63,15 @@
 //!   drags are therefore continuous through Mach 1 (the former model let no bypass flow
 //!   subsonic and all of it supersonic: a 6.4 % thrust step at Mach 1, issue 14). The
 //!   share is an engineering schedule of the door control, not a measured one.
+//! * Capture matching: when the engines take less than the supply minus what the doors
+//!   can dump, supersonic and below the design Mach number, the first ramp turns beyond
+//!   its schedule (by up to 8 deg, every shock attached) until the ramp shocks standing
+//!   further ahead of the lip spill the rest supersonically: the intake/engine matching
+//!   of variable-ramp intakes (Seddon & Goldsmith, *Intake Aerodynamics*, on variable
+//!   geometry and intake-engine matching). The inlet stays started, with its supersonic
+//!   additive drag, where it would otherwise unstart: the unstart, a step in thrust, is
+//!   left for demands the over-turned ramp cannot match. The solution remains a pure
+//!   function of (flight state, geometry, demand).
 
 pub mod design;
 pub mod drag;
@@ -426,36 +435,47 @@ impl Inlet {
         )?;
         let free_stream_static = unit_stream.static_from_mach(mach)?;
         let capture_area_flow = free_stream_static.mass_flux * p.capture_area;
-        let deflections = self.scheduled_deflections(mach);
-        let shock_system = solve_shock_system(&unit_stream, mach, &deflections)?;
-        let capture = self
-            .geometry
-            .trace(&deflections, &ramp_wave_angles(&shock_system));
         let pi_d = p.subsonic_diffuser_recovery;
         let bleed_fraction = self.bleed_fraction(mach);
         let supersonic = mach > 1.0;
-        // Supply at critical operation and the throat that passes it.
-        let (geometric_capture_flow, throat_area) = if supersonic {
-            let geometric = capture.mass_flow_ratio * capture_area_flow;
-            let throat_zone = shock_system.oblique[COWL_SHOCK];
-            let area = throat_zone
-                .state
-                .flow_area(geometric * (1.0 - bleed_fraction))?;
-            (geometric, area)
-        } else {
-            (capture_area_flow, p.capture_area)
-        };
-        let supply = if supersonic {
-            geometric_capture_flow * (1.0 - bleed_fraction)
-        } else {
-            unit_stream.choked_mass_flux()? * p.capture_area
-        };
         let pt0 = unit_stream.total_pressure();
         let tt0 = unit_stream.total_temperature();
         let corrected_per_physical =
             (tt0 / CORRECTED_FLOW_REFERENCE_TEMPERATURE).sqrt() * CORRECTED_FLOW_REFERENCE_PRESSURE;
         // Physical flow the engines take at engine-face total pressure `pt2`.
         let demanded_flow = |corrected: f64, pt2: f64| corrected * pt2 / corrected_per_physical;
+        let scheduled = self.scheduled_deflections(mach);
+        let compress = |deflections: &[f64; OBLIQUE_SHOCKS]| {
+            self.compression(
+                &unit_stream,
+                mach,
+                capture_area_flow,
+                bleed_fraction,
+                deflections,
+            )
+        };
+        let mut compression = compress(&scheduled)?;
+        // Matching below the design Mach number only, where the ramp shocks stand ahead
+        // of the lip and the capture trace is exact.
+        let matching = supersonic && mach < p.design_mach;
+        if let (EngineDemand::CorrectedFlow(corrected), true) = (demand, matching) {
+            // Supply the doors cannot dump when the engines take their demand.
+            let undumpable = |c: &Compression| {
+                c.supply
+                    - p.bypass_capacity * c.geometric_capture_flow
+                    - demanded_flow(corrected, c.shock_system.recovery * pi_d * pt0)
+            };
+            if undumpable(&compression) > CRITICAL_TOLERANCE * compression.supply {
+                compression = overturned_first_ramp(compression, &scheduled, compress, undumpable)?;
+            }
+        }
+        let Compression {
+            shock_system,
+            capture,
+            geometric_capture_flow,
+            supply,
+            throat_area,
+        } = compression;
         let critical_shock_recovery = shock_system.recovery;
 
         let mut operating = Operating {
@@ -532,6 +552,44 @@ impl Inlet {
         })
     }
 
+    /// The external compression at `deflections` in the free stream `unit_stream` at
+    /// Mach `mach`: shock system, capture, the flow reaching the lip, the supply at
+    /// critical operation and the throat area that passes it.
+    fn compression(
+        &self,
+        unit_stream: &FlowStation,
+        mach: f64,
+        capture_area_flow: f64,
+        bleed_fraction: f64,
+        deflections: &[f64; OBLIQUE_SHOCKS],
+    ) -> Result<Compression, InletError> {
+        let shock_system = solve_shock_system(unit_stream, mach, deflections)?;
+        let capture = self
+            .geometry
+            .trace(deflections, &ramp_wave_angles(&shock_system));
+        if mach > 1.0 {
+            let geometric = capture.mass_flow_ratio * capture_area_flow;
+            let supply = geometric * (1.0 - bleed_fraction);
+            let throat_area = shock_system.oblique[COWL_SHOCK].state.flow_area(supply)?;
+            Ok(Compression {
+                shock_system,
+                capture,
+                geometric_capture_flow: geometric,
+                supply,
+                throat_area,
+            })
+        } else {
+            let area = self.parameters.capture_area;
+            Ok(Compression {
+                shock_system,
+                capture,
+                geometric_capture_flow: capture_area_flow,
+                supply: unit_stream.choked_mass_flux()? * area,
+                throat_area: area,
+            })
+        }
+    }
+
     /// Throat conditions: behind the cowl shock in supersonic flight, on the subsonic
     /// branch of the throat area in subsonic flight.
     fn throat(
@@ -557,6 +615,69 @@ impl Inlet {
             state,
         })
     }
+}
+
+/// The external compression at one set of deflections.
+struct Compression {
+    shock_system: ShockSystem,
+    capture: CaptureTrace,
+    /// Flow of the free-stream tube that reaches the lip, kg/s.
+    geometric_capture_flow: f64,
+    /// Flow delivered at critical operation (captured less bleed), kg/s.
+    supply: f64,
+    /// Throat area that passes the supply, m^2.
+    throat_area: f64,
+}
+
+/// Largest extra deflection of the first ramp for matching the capture to the engines,
+/// rad (8 deg, assumed actuator travel; the shocks' attachment limits it first at low
+/// supersonic Mach numbers).
+const MAX_FIRST_RAMP_OVERTURN: f64 = 8.0 * std::f64::consts::PI / 180.0;
+/// Bisection steps of the over-turn (its fraction to 2^-40).
+const OVERTURN_BISECTIONS: usize = 40;
+
+/// Matches the capture to a demand the bypass doors cannot make up: the first ramp turns
+/// beyond its schedule `scheduled` (by up to [`MAX_FIRST_RAMP_OVERTURN`], every ramp
+/// and cowl shock attached: a detaching shock would turn into a normal one at once) until `undumpable` (the supply the doors cannot take, kg/s) vanishes;
+/// when it cannot, the largest attached over-turn. `scheduled_compression` is the
+/// compression at the schedule, `compress` the compression at given deflections.
+fn overturned_first_ramp(
+    scheduled_compression: Compression,
+    scheduled: &[f64; OBLIQUE_SHOCKS],
+    compress: impl Fn(&[f64; OBLIQUE_SHOCKS]) -> Result<Compression, InletError>,
+    undumpable: impl Fn(&Compression) -> f64,
+) -> Result<Compression, InletError> {
+    let attached_at = |fraction: f64| -> Result<Option<Compression>, InletError> {
+        let mut deflections = *scheduled;
+        deflections[0] += fraction * MAX_FIRST_RAMP_OVERTURN;
+        let compression = compress(&deflections)?;
+        let attached = compression
+            .shock_system
+            .oblique
+            .iter()
+            .all(|zone| zone.wave_angle > 0.0 && zone.wave_angle < 0.5 * std::f64::consts::PI);
+        // The dividing streamline must still start in the free stream above the ramp tip.
+        let capturing = compression.capture.mass_flow_ratio > 0.0;
+        Ok((attached && capturing).then_some(compression))
+    };
+    let (mut low, mut high) = (0.0, 1.0);
+    let mut short = scheduled_compression;
+    let mut matched = None;
+    for _ in 0..OVERTURN_BISECTIONS {
+        let middle = 0.5 * (low + high);
+        match attached_at(middle)? {
+            Some(compression) if undumpable(&compression) > 0.0 => {
+                low = middle;
+                short = compression;
+            }
+            Some(compression) => {
+                high = middle;
+                matched = Some(compression);
+            }
+            None => high = middle,
+        }
+    }
+    Ok(matched.unwrap_or(short))
 }
 
 /// Operating point of the terminal shock and flow split.
