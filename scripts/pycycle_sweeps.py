@@ -18,6 +18,12 @@ recorded with "converged": false and must not be used.
 
     python3 scripts/pycycle_sweeps.py [SWEEP ...]   (all three by default; 20-300 s per
                                                      point on the shared machine)
+    python3 scripts/pycycle_sweeps.py --design-stations
+
+The second form writes tests/data/pycycle_sweeps/design_stations.json instead: total
+pressure, total temperature and mass flow at every station of the DESIGN point (SAE AS755
+numbers beside pyCycle's port names), the station-by-station reference of the design
+(about 100 s).
 """
 
 import json
@@ -62,12 +68,51 @@ def solve(problem, mach, alt, t4):
     return row
 
 
+# SAE AS755 station and the pyCycle port whose flow it is.
+DESIGN_STATIONS = [
+    ("0", "fc.Fl_O"), ("1", "inlet.Fl_O"), ("2", "inlet_duct.Fl_O"), ("21", "fan.Fl_O"),
+    ("22", "splitter.Fl_O1"), ("13", "splitter.Fl_O2"), ("23", "splitter_core_duct.Fl_O"),
+    ("24", "lpc.Fl_O"), ("25", "lpc_duct.Fl_O"), ("3", "hpc.Fl_O"), ("31", "bld3.Fl_O"),
+    ("4", "burner.Fl_O"), ("44", "hpt.Fl_O"), ("45", "hpt_duct.Fl_O"), ("5", "lpt.Fl_O"),
+    ("55", "lpt_duct.Fl_O"), ("16", "bypass_duct.Fl_O"), ("6", "mixer.Fl_O"),
+    ("61", "mixer_duct.Fl_O"), ("7", "afterburner.Fl_O"),
+]
+
+
+def design_stations(case):
+    problem = reference.build(case["design_inputs"])
+    problem.set_solver_print(level=-1)
+    reference.initial_guess(problem)
+    problem.run_model()
+    value = lambda name, units=None: float(problem.get_val(f"DESIGN.{name}", units=units)[0])
+    stations = [{"station": station, "port": port,
+                 "Pt_Pa": value(f"{port}:tot:P", "Pa"), "Tt_K": value(f"{port}:tot:T", "K"),
+                 "W_kg_s": value(f"{port}:stat:W", "kg/s"),
+                 "Ps_Pa": value(f"{port}:stat:P", "Pa"), "MN": value(f"{port}:stat:MN")}
+                for station, port in DESIGN_STATIONS]
+    mixer_core_entry = {"Ps_Pa": value("mixer.Fl_I1_calc:stat:P", "Pa"),
+                        "MN": value("mixer.Fl_I1_calc:stat:MN"),
+                        "area_m2": value("mixer.Fl_I1_calc:stat:area", "m**2")}
+    out = {"what": "pyCycle's mixed-flow turbofan, DESIGN point, every station "
+                   "(scripts/pycycle_sweeps.py --design-stations)",
+           "units": "SI", "stations": stations, "mixer_core_entry": mixer_core_entry,
+           "BPR": value("balance.BPR"), "nozzle_throat_area_m2":
+               value("mixed_nozz.Throat:stat:area", "m**2"),
+           "Fn_N": value("perf.Fn", "N")}
+    path = OUT_DIR / "design_stations.json"
+    path.write_text(json.dumps(out, indent=1))
+    print(f"wrote {path}")
+
+
 def main():
     reference.ensure_pycycle()
     import os
     os.chdir(reference.ROOT / "target")  # OpenMDAO writes its report folders to the cwd
     case = json.loads(reference.REFERENCE.read_text())
     OUT_DIR.mkdir(parents=True, exist_ok=True)
+    if sys.argv[1:] == ["--design-stations"]:
+        design_stations(case)
+        return
     for sweep in sys.argv[1:] or list(PATHS):
         problem = reference.build(case["design_inputs"])
         problem.set_solver_print(level=-1)

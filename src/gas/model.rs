@@ -24,7 +24,7 @@ use super::thermo::Gas;
 use crate::error::RangeError;
 use serde::{Deserialize, Serialize};
 
-/// Which chemistry the burners of a [`GasModel`] use.
+/// Which chemistry the burners and nozzles of a [`GasModel`] use.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Chemistry {
@@ -32,10 +32,13 @@ pub enum Chemistry {
     /// fuel's lower heating value: fast, and the default.
     #[default]
     Frozen,
-    /// Chemical equilibrium at the burner exit (`gas::equilibrium`, NASA CEA's method,
-    /// tabulated): the exit temperature is that of the equilibrium products, with the
-    /// heat release from the absolute enthalpies of air, fuel (Jet-A(g) of the NASA
-    /// Glenn data, 43.35 MJ/kg) and products. See [`super::burner`].
+    /// Chemical equilibrium (`gas::equilibrium`, NASA CEA's method, tabulated) in the
+    /// burners and the nozzles. Each burner's exit temperature is that of the equilibrium
+    /// products, with the heat release from the absolute enthalpies of air, fuel
+    /// (Jet-A(g) of the NASA Glenn data, 43.35 MJ/kg) and products ([`super::burner`]);
+    /// the turbofan, ramjet and shared nozzles expand with shifting equilibrium from
+    /// their total state ([`super::expansion`], [`super::nozzle`]). Turbines, mixer and
+    /// ducts still work on the frozen products of the equilibrium exit temperature.
     Equilibrium,
 }
 
