@@ -8,8 +8,8 @@
 //!
 //! The grid (`ci_grid`): transition.Mach 2.0, 2.5, 3.0, 3.5 x constant Mach, +0.05 and
 //! -0.05 Mach/s x throttle 0.6 and 0.8 with reheat, 50 kPa, 20 ms communication steps
-//! (about 30 s in release). The test is ignored because the criteria are not met on the
-//! whole grid yet (docs/tbcc.md, "Transition family"); run it with
+//! (about 3 s in release). The flights that meet the criteria are tested; the eight that do
+//! not yet (docs/tbcc.md, "Transition family") are an ignored test; run it with
 //! `cargo test --release --test tbcc_transition_family -- --ignored --nocapture`.
 
 use tbcc::installation::constant_dynamic_pressure_altitude;
@@ -26,10 +26,10 @@ const AFTER_TIME: f64 = 5.0;
 /// Longest flight from the trigger: a transition not over by then is one the valve holds
 /// with both engines running (the ramjet cannot carry the thrust alone), s.
 const HOLD_TIME: f64 = 40.0;
-/// Longest sub-step a communication step is cut into, as the FMU cuts it (`solver.subStep`),
-/// s: the high-Mach turbofan's explicit spool dynamics limit-cycle at 20 ms sub-steps
-/// (N1 alternating 61-73 % at constant inputs), and are steady at 10 ms and below.
-const SUB_STEP: f64 = 0.01;
+/// Longest sub-step a communication step is cut into, as the FMU cuts it: its default
+/// `solver.subStep`, at which the high-Mach turbofan's spools are steady
+/// (tests/tbcc_spool_stability.rs), s.
+const SUB_STEP: f64 = 0.02;
 /// Where the turbofan is trimmed before it climbs to a forward transition.
 const CLIMB_START_MACH: f64 = 1.2;
 
@@ -293,13 +293,46 @@ fn ci_grid() -> Vec<Flight> {
     flights
 }
 
-/// Not yet met on this grid (see the printed table): below Mach 1.9 the high-Mach turbofan
-/// at full lever is not solved by the combined engine (LPC R-line at its bound, no limiter
-/// in the glue), so reverse transitions at transition.Mach 2.0 and 2.5 lose the turbofan
-/// after the valve has closed; reverse transitions at 3.0 and 3.5 change thrust by 10-14 %
-/// (the ramjet's throttle schedule and the turbofan's give different thrust at one throttle).
+/// The flights of the CI grid that do not meet the criteria yet, as (transition.Mach, Mach
+/// per second, throttle): see [`transitions_not_yet_met`] for their figures.
+const NOT_MET: [(f64, f64, f64); 8] = [
+    (2.0, 0.0, 0.6),
+    (2.0, 0.05, 0.6),
+    (2.0, -0.05, 0.6),
+    (2.0, -0.05, 0.8),
+    (2.5, -0.05, 0.6),
+    (2.5, -0.05, 0.8),
+    (3.0, 0.05, 0.6),
+    (3.0, -0.05, 0.6),
+];
+
+fn not_met(flight: &Flight) -> bool {
+    NOT_MET.contains(&(flight.transition_mach, flight.rate, flight.throttle))
+}
+
+/// The 16 flights of the CI grid that meet the criteria today (worst: deviation 4.6 %,
+/// forward at transition.Mach 3.0, +0.05 Mach/s, throttle 0.8; after-drop 3.5 %, forward at
+/// 2.5, +0.05 Mach/s, throttle 0.8).
 #[test]
-#[ignore = "criteria not met yet on the whole family: see the table it prints"]
-fn transitions_hold_installed_thrust_across_the_family() {
-    run(&ci_grid());
+fn transitions_hold_installed_thrust_where_met() {
+    let flights: Vec<Flight> = ci_grid().into_iter().filter(|f| !not_met(f)).collect();
+    assert_eq!(flights.len(), 16);
+    run(&flights);
+}
+
+/// The flights of [`NOT_MET`] (20 ms sub-steps, see the printed table):
+/// - reverse at transition.Mach 2.0 (starts at 1.9): the valve's 5 s stroke at 0.05 Mach/s
+///   takes the flight below the ramjet's ignition Mach 1.8 with the valve at 0.6; before that
+///   the thrust rises with the ramjet at its lean limit (the turbofan's share gives more
+///   thrust per kilogram of air), and the blow-out drops it: deviation 96 % / 84 %
+///   (throttle 0.6 / 0.8);
+/// - forward at 2.0, throttle 0.6: deviation 25-26 %;
+/// - reverse at 2.5: deviation 15 % / 9 %, after-drop 36 % / 29 %; reverse at 3.0,
+///   throttle 0.6: after-drop 25 % (the ramjet's throttle schedule and the turbofan's give
+///   different thrust at one throttle, issue 14 item 4, not done);
+/// - forward at 3.0 and +0.05 Mach/s, throttle 0.6: after-drop 6.2 %.
+#[test]
+#[ignore = "criteria not met yet on these flights: see the table it prints"]
+fn transitions_not_yet_met() {
+    run(&ci_grid().into_iter().filter(not_met).collect::<Vec<_>>());
 }
