@@ -322,15 +322,17 @@ fn transitions_hold_installed_thrust_where_met() {
 
 /// The flights of [`NOT_MET`] (20 ms sub-steps, see the printed table):
 /// - reverse at transition.Mach 2.0 (starts at 1.9): the valve's 5 s stroke at 0.05 Mach/s
-///   takes the flight below the ramjet's ignition Mach 1.8 with the valve at 0.6; before that
-///   the thrust rises with the ramjet at its lean limit (the turbofan's share gives more
-///   thrust per kilogram of air), and the blow-out drops it: deviation 96 % / 84 %
-///   (throttle 0.6 / 0.8);
-/// - forward at 2.0, throttle 0.6: deviation 25-26 %;
+///   takes the flight below the ramjet's ignition Mach 1.8 with the valve at 0.6, and the
+///   blow-out leaves the turbofan, its lever drawn down while the lean ramjet gave too much
+///   thrust, with negative installed thrust until it spools up: deviation 126 % (throttle
+///   0.6 and 0.8), after-drop 20 % / 5.1 %;
+/// - forward at 2.0, throttle 0.6: deviation 13.7 % at constant Mach, 19.8 % accelerating
+///   (a 4.5 kN step of installation drag as the ramjet duct opens, faster than the turbofan
+///   lever can follow, with the ramjet already at its lean limit);
 /// - reverse at 2.5: deviation 15 % / 9 %, after-drop 36 % / 29 %; reverse at 3.0,
 ///   throttle 0.6: after-drop 25 % (the ramjet's throttle schedule and the turbofan's give
-///   different thrust at one throttle, issue 14 item 4, not done);
-/// - forward at 3.0 and +0.05 Mach/s, throttle 0.6: after-drop 6.2 %.
+///   different thrust at one throttle: issue 14 item 4, not done);
+/// - forward at 3.0 and +0.05 Mach/s, throttle 0.6: after-drop 6.2 % (the same).
 #[test]
 #[ignore = "criteria not met yet on these flights: see the table it prints"]
 fn transitions_not_yet_met() {

@@ -12,6 +12,13 @@
 //! * Outside transitions the lit ramjet follows the throttle schedule
 //!   `phi = phi_lean + throttle (phi_rich - phi_lean)`, approached at the fuel valve's
 //!   rate limit [`FUEL_RATE_LIMIT`], so that the end of a transition has no step.
+//! * The turbofan's lever takes the part of the hold the ramjet cannot: with the ramjet at
+//!   its lean limit and the thrust above F_ref (the turbofan's share of the air giving more
+//!   thrust than the leanest ramjet would of it), the lever is drawn below the pilot's
+//!   throttle by the same integral law, `d(lever)/dt = k_l (F_ref - F_ins) / |F_ref|`
+//!   (k_l = [`LEVER_HOLD_GAIN`], slower than the ramjet's loop: the spools take about a second
+//!   to follow), and rises back with the error while below it; after the transition it
+//!   returns to the throttle at [`LEVER_RETURN_RATE`], never above it.
 //! * An unlit ramjet waits at the light-off equivalence ratio [`LIGHT_OFF_EQUIVALENCE`].
 //! * The controller tells the mode logic when the air valve must wait
 //!   ([`FuelController::valve_wait`]): thrust short of the reference by more than
@@ -27,6 +34,12 @@ use super::plant::Plant;
 pub const THRUST_HOLD_GAIN: f64 = 10.0;
 /// Rate limit of the scheduled equivalence ratio, 1/s (assumed: after a transition the ramjet moves from the thrust hold to the throttle schedule over seconds, not as a step).
 pub const FUEL_RATE_LIMIT: f64 = 0.1;
+/// Integral gain of the turbofan lever's share of the thrust hold, 1/s (assumed: a time
+/// constant of 0.5 s, about the spools' response).
+pub const LEVER_HOLD_GAIN: f64 = 5.0;
+/// Rate at which the turbofan lever returns to the pilot's throttle after a transition,
+/// full stroke per second (assumed, the order of [`FUEL_RATE_LIMIT`]).
+pub const LEVER_RETURN_RATE: f64 = 0.1;
 /// Equivalence ratio at light-off (assumed, above the usual lean limits).
 pub const LIGHT_OFF_EQUIVALENCE: f64 = 0.4;
 /// Shortfall of installed thrust below the transition's reference, as a fraction of it,
@@ -45,6 +58,9 @@ pub struct FuelController {
     /// The last update asked the valve to wait ([`FuelController::valve_wait`]).
     #[serde(default)]
     valve_wait: bool,
+    /// The turbofan lever while it is below the pilot's throttle (`None`: at the throttle).
+    #[serde(default)]
+    turbofan_lever: Option<f64>,
 }
 
 impl FuelController {
@@ -57,6 +73,7 @@ impl FuelController {
             lean_limit: parameters.lean_limit,
             rich_limit: parameters.rich_limit,
             valve_wait: false,
+            turbofan_lever: None,
         }
     }
 
@@ -73,6 +90,12 @@ impl FuelController {
     /// jet, more air for it is what raises the thrust, and the valve goes on.
     pub fn valve_wait(&self) -> bool {
         self.valve_wait
+    }
+
+    /// The turbofan's throttle for the pilot's `throttle`: the lever, never above it.
+    pub fn turbofan_throttle(&self, throttle: f64) -> f64 {
+        self.turbofan_lever
+            .map_or(throttle, |lever| lever.min(throttle))
     }
 
     /// The thrust the running transition holds, N.
@@ -128,5 +151,22 @@ impl FuelController {
             }
         }
         .clamp(lean, rich);
+        self.turbofan_lever = match self.reference_thrust {
+            Some(reference) => {
+                let lever = self.turbofan_throttle(throttle);
+                let error = (reference - installed_thrust) / reference.abs().max(1.0);
+                let lean_limited =
+                    logic.ramjet_lit() && self.equivalence_ratio <= lean && error < 0.0;
+                if lean_limited || lever < throttle {
+                    Some((lever + dt * LEVER_HOLD_GAIN * error).clamp(0.0, throttle))
+                } else {
+                    None
+                }
+            }
+            None => self
+                .turbofan_lever
+                .map(|lever| lever + LEVER_RETURN_RATE * dt)
+                .filter(|&lever| lever < throttle),
+        };
     }
 }

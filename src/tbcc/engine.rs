@@ -618,7 +618,11 @@ impl EngineState {
         let previous_mode = self.logic.mode();
         let valve = self.mode_step(inputs, flight, schedule, dt, &mut notes);
         let inlet = self.inlet_step(plant, flight, valve)?;
-        let turbofan = self.turbofan_step(plant, inputs, flight, &inlet, valve, dt, &mut notes);
+        let lever = EngineInputs {
+            throttle: self.fuel.turbofan_throttle(inputs.throttle),
+            ..*inputs
+        };
+        let turbofan = self.turbofan_step(plant, &lever, flight, &inlet, valve, dt, &mut notes);
         let split = valve_split(&inlet, valve, turbofan.as_ref())?;
         let ramjet = self.ramjet_step(plant, flight, &split, &mut notes)?;
         let nozzle = nozzle_step(plant, flight, &split, ramjet.solution.as_ref())?;
