@@ -35,7 +35,8 @@ pub const THRUST_HOLD_GAIN: f64 = 10.0;
 /// Rate limit of the scheduled equivalence ratio, 1/s (assumed: after a transition the ramjet moves from the thrust hold to the throttle schedule over seconds, not as a step).
 pub const FUEL_RATE_LIMIT: f64 = 0.1;
 /// Integral gain of the turbofan lever's share of the thrust hold, 1/s (assumed: a time
-/// constant of 0.5 s, about the spools' response).
+/// constant of 0.2 s, so that the lever keeps up with the valve; the spools lag it by about a
+/// second).
 pub const LEVER_HOLD_GAIN: f64 = 5.0;
 /// Rate at which the turbofan lever returns to the pilot's throttle after a transition,
 /// full stroke per second (assumed, the order of [`FUEL_RATE_LIMIT`]).
