@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TbccEngine" guid="{2b10d90c-87f4-b768-10d6-92699009912d}" description="Turbine-based combined-cycle engine (parallel turbofan and ramjet sharing a mixed-compression inlet and a nozzle): installed performance for vehicle trajectory simulation" version="0.1.0" generationTool="tbcc FMI export layer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TbccEngine" guid="{77d75d83-8c36-beb4-450d-ed536f3e154b}" description="Turbine-based combined-cycle engine (parallel turbofan and ramjet sharing a mixed-compression inlet and a nozzle): installed performance for vehicle trajectory simulation" version="0.1.0" generationTool="tbcc FMI export layer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TbccEngine" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -118,13 +118,13 @@
     <ScalarVariable name="control.mode" valueReference="12" description="Mode command: 0 automatic (transition at transition.Mach), 1 turbofan only, 2 ramjet only" causality="input" variability="discrete">
       <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="transition.Mach" valueReference="13" description="Flight Mach number at which the automatic turbofan-to-ramjet transition starts (Wang et al. 2011: 2.0 to 3.5)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="transition.Mach" valueReference="13" description="Flight Mach number at which the automatic turbofan-to-ramjet transition starts (Wang et al. 2011: 2.0 to 3.5); where the ramjet cannot yet carry the installed thrust the air valve waits, both engines running, until it can or Tt2 reaches limits.Tt2Max" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="2.0" max="3.5" start="2.5"/>
     </ScalarVariable>
     <ScalarVariable name="transition.hysteresis" valueReference="14" description="The reverse transition starts this far below transition.Mach" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" max="0.5" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="transition.valveRate" valueReference="15" description="Air-valve rate limit, full strokes per second" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="transition.valveRate" valueReference="15" description="Air-valve rate limit, full strokes per second (the valve may wait for the ramjet: see transition.Mach)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.01" max="10.0" start="0.2"/>
     </ScalarVariable>
     <ScalarVariable name="ramjet.ignitionDelay" valueReference="16" description="Time from the first ramjet fuel to a stable flame" causality="parameter" variability="fixed" initial="exact">
