@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TbccEngine" guid="{77d75d83-8c36-beb4-450d-ed536f3e154b}" description="Turbine-based combined-cycle engine (parallel turbofan and ramjet sharing a mixed-compression inlet and a nozzle): installed performance for vehicle trajectory simulation" version="0.1.0" generationTool="tbcc FMI export layer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TbccEngine" guid="{b2f7ea21-6773-5e93-211e-61d59e921c3d}" description="Turbine-based combined-cycle engine (parallel turbofan and ramjet sharing a mixed-compression inlet and a nozzle): installed performance for vehicle trajectory simulation" version="0.1.0" generationTool="tbcc FMI export layer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TbccEngine" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -109,7 +109,7 @@
     <ScalarVariable name="freestream.Pt" valueReference="9" description="Free-stream total pressure, thermally perfect air (station 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="kPa"/>
     </ScalarVariable>
-    <ScalarVariable name="control.throttle" valueReference="10" description="Power demand: turbofan idle (0) to maximum dry (1); ramjet lean to rich limit in ramjet mode" causality="input" variability="continuous">
+    <ScalarVariable name="control.throttle" valueReference="10" description="Power demand: turbofan idle (0) to maximum dry (1); ramjet lean to rich limit in ramjet mode; through a transition the installed thrust at its start is held instead (the turbofan throttled below this setting while the ramjet is at its lean limit)" causality="input" variability="continuous">
       <Real unit="1" min="0.0" max="1.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="control.afterburner" valueReference="11" description="Afterburner demand: off (0), lowest (just above 0) to highest reheat temperature (1)" causality="input" variability="continuous">
