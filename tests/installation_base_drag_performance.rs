@@ -1,6 +1,6 @@
 //! Nozzle base drag (Fleeman, *Tactical Missile Design*, 2nd ed., AIAA 2006, base drag
-//! coefficient 0.12 + 0.13 M^2 subsonic, 0.25/M supersonic, on the base area not filled
-//! by the jet) and the installed-performance bookkeeping of Wang et al. 2011, eqs. 3-4.
+//! coefficient 0.12 + 0.13 M^2 subsonic, 0.25/M supersonic, blended C1 between Mach 0.9
+//! and 1.1, on the base area not filled by the jet) and the installed-performance bookkeeping of Wang et al. 2011, eqs. 3-4.
 
 use tbcc::flight::FlightState;
 use tbcc::inlet::{EngineDemand, Inlet};
@@ -18,7 +18,7 @@ fn base_drag_coefficient_follows_the_correlation_and_its_vacuum_bound() {
         (0.0, 0.12),
         (0.5, 0.1525),
         (0.9, 0.2253),
-        (1.0, 0.25),
+        (1.1, 0.25 / 1.1),
         (2.0, 0.125),
         (4.0, 0.0625),
         (5.0, 0.05),
@@ -26,9 +26,25 @@ fn base_drag_coefficient_follows_the_correlation_and_its_vacuum_bound() {
         let c = correlation.coefficient(mach, 1.4);
         assert!((c - expected).abs() < 1e-15, "M {mach}: {c}");
     }
-    // Continuous at Mach 1 within 1e-6 either side.
-    let below = correlation.coefficient(1.0 - 1e-9, 1.4);
-    assert!((below - 0.25).abs() < 1e-6);
+    // Between Mach 0.9 and 1.1 the C1 blend of the two fits: at Mach 1 the mean of the
+    // ends' values plus the blend width times the difference of the ends' slopes over 8,
+    // 0.2373017 (below the fits' corner 0.25), and value and slope
+    // continuous at both ends (one-sided differences of 1e-6 agree to 1e-5).
+    let at_one = correlation.coefficient(1.0, 1.4);
+    assert!((at_one - 0.237_301_7).abs() < 1e-7, "M 1: {at_one}");
+    let h = 1e-6;
+    for end in [0.9, 1.1] {
+        let c = |m: f64| correlation.coefficient(m, 1.4);
+        let (left, right) = ((c(end) - c(end - h)) / h, (c(end + h) - c(end)) / h);
+        assert!(
+            (c(end + h) - c(end - h)).abs() < 1e-5,
+            "M {end}: value jump"
+        );
+        assert!(
+            (left - right).abs() < 1e-5,
+            "M {end}: slope {left} vs {right}"
+        );
+    }
     // Above Mach 5.6 the fit would exceed the vacuum limit 2/(gamma M^2).
     let vacuum = 2.0 / (1.4 * 36.0);
     assert!((correlation.coefficient(6.0, 1.4) - vacuum).abs() < 1e-15);

@@ -9,10 +9,17 @@
 //! it:
 //!
 //! ```text
-//! C_D,base = 0.12 + 0.13 M0^2      (M0 < 1)
-//! C_D,base = 0.25 / M0             (M0 >= 1)
+//! C_D,base = 0.12 + 0.13 M0^2      (M0 <= 0.9)
+//! C_D,base = 0.25 / M0             (M0 >= 1.1)
+//! C_D,base = cubic Hermite blend   (0.9 < M0 < 1.1)
 //! D_base   = C_D,base q0 (A_ref - A9),   q0 = rho0 V0^2 / 2
 //! ```
+//!
+//! The two fits meet at Mach 1 with a corner (slope +0.26 below, -0.25 above), a kink in
+//! installed thrust that measured base pressures do not have (the transonic peak of base
+//! drag is rounded). Between Mach 0.9 and 1.1 the coefficient is the cubic Hermite
+//! blend that matches both fits' values and slopes at the blend's ends (C1); outside it
+//! the fits hold unchanged. The blend's width is an assumption.
 //!
 //! The coefficient is `-C_pb` of the base. It is bounded by the vacuum limit
 //! `2/(gamma0 M0^2)` (base pressure zero), which the 0.25/M0 fit would exceed above Mach
@@ -49,10 +56,21 @@ impl BasePressureCorrelation {
     /// Base drag coefficient `-C_pb` at flight Mach `mach` in air of ratio of specific
     /// heats `gamma` (vacuum bound 2/(gamma M^2)).
     pub fn coefficient(&self, mach: f64, gamma: f64) -> f64 {
-        let fit = if mach < 1.0 {
-            self.subsonic_constant + self.subsonic_mach_squared * mach * mach
+        let (low, high) = TRANSONIC_BLEND;
+        let fit = if mach <= low {
+            self.subsonic(mach).0
+        } else if mach >= high {
+            self.supersonic(mach).0
         } else {
-            self.supersonic_inverse_mach / mach
+            let ((value_low, slope_low), (value_high, slope_high)) =
+                (self.subsonic(low), self.supersonic(high));
+            let width = high - low;
+            let t = (mach - low) / width;
+            let (t2, t3) = (t * t, t * t * t);
+            (2.0 * t3 - 3.0 * t2 + 1.0) * value_low
+                + (t3 - 2.0 * t2 + t) * width * slope_low
+                + (-2.0 * t3 + 3.0 * t2) * value_high
+                + (t3 - t2) * width * slope_high
         };
         if mach > 0.0 {
             fit.min(2.0 / (gamma * mach * mach))
@@ -61,6 +79,27 @@ impl BasePressureCorrelation {
         }
     }
 }
+
+impl BasePressureCorrelation {
+    /// Subsonic fit and its Mach-number slope at `mach`.
+    fn subsonic(&self, mach: f64) -> (f64, f64) {
+        (
+            self.subsonic_constant + self.subsonic_mach_squared * mach * mach,
+            2.0 * self.subsonic_mach_squared * mach,
+        )
+    }
+
+    /// Supersonic fit and its Mach-number slope at `mach`.
+    fn supersonic(&self, mach: f64) -> (f64, f64) {
+        (
+            self.supersonic_inverse_mach / mach,
+            -self.supersonic_inverse_mach / (mach * mach),
+        )
+    }
+}
+
+/// Flight Mach numbers between which the subsonic and supersonic fits are blended C1.
+const TRANSONIC_BLEND: (f64, f64) = (0.9, 1.1);
 
 /// Nozzle base drag and its parts.
 #[derive(Debug, Clone, Copy, PartialEq)]
