@@ -333,7 +333,7 @@ fn combined(args: &[&str]) -> serde_json::Value {
 }
 
 #[test]
-fn combined_solves_ramjet_turbofan_and_transition_points() {
+fn combined_solves_ramjet_and_turbofan_points_in_the_mode_the_logic_selects() {
     // Ramjet cruise, Mach 4 at 21.4 km (50 kPa): the ramjet alone, installed thrust
     // positive and below its net thrust by the installation drags.
     let ramjet = combined(&["--mach", "4", "--altitude-m", "21370", "--mode", "2"]);
@@ -349,19 +349,17 @@ fn combined_solves_ramjet_turbofan_and_transition_points() {
     let turbofan = combined(&["--mach", "0.3", "--altitude-m", "0", "--seconds", "1"]);
     assert_eq!(turbofan["outputs"]["mode"], 0);
     assert_eq!(turbofan["outputs"]["ramjet_flow"], 0.0);
-    // Two seconds into the transition at Mach 2.6: both engines take air.
-    let both = combined(&[
-        "--mach",
-        "2.6",
-        "--altitude-m",
-        "15870",
-        "--afterburner",
-        "1",
-        "--seconds",
-        "2",
-    ]);
-    let o = &both["outputs"];
-    assert_eq!(o["mode"], 1);
-    assert!(o["turbofan_flow"].as_f64().unwrap() > 0.0);
+    // A point is trimmed to the steady state of the mode the automatic logic selects
+    // there: at Mach 2.6 above the transition Mach the ramjet, settled two seconds later ...
+    let above = ["--mach", "2.6", "--altitude-m", "15870", "--afterburner", "1", "--seconds", "2"];
+    let o = &combined(&above)["outputs"];
+    assert_eq!(o["mode"], 2);
+    assert_eq!(o["turbofan_flow"], 0.0);
     assert!(o["ramjet_flow"].as_f64().unwrap() > 0.0);
+    // ... and inside the hysteresis band below a transition Mach of 2.65 the turbofan.
+    let band = [&above[..], &["--transition-mach", "2.65"]].concat();
+    let o = &combined(&band)["outputs"];
+    assert_eq!(o["mode"], 0);
+    assert!(o["turbofan_flow"].as_f64().unwrap() > 0.0);
+    assert_eq!(o["ramjet_flow"], 0.0);
 }

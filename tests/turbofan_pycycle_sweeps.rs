@@ -150,7 +150,10 @@ fn design_point_station_by_station_against_pycycle() {
         (&data["stations"][0]["W_kg_s"], &design["W_inlet_kg_s"]),
     ] {
         let (ours, theirs) = (ours.as_f64().unwrap(), theirs.as_f64().unwrap());
-        assert!((ours / theirs - 1.0).abs() < 1e-6, "{ours} against {theirs}");
+        assert!(
+            (ours / theirs - 1.0).abs() < 1e-6,
+            "{ours} against {theirs}"
+        );
     }
     let mut upstream = [0.0_f64; 3];
     let mut downstream_pressure = 0.0_f64;

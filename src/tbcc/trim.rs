@@ -106,5 +106,13 @@ pub fn advance_fuel_schedule(
     seconds: f64,
 ) {
     // No transition runs, so which jet is faster does not matter.
-    fuel.update(seconds, logic, &ModeEvents::default(), throttle, 0.0, None, false);
+    fuel.update(
+        seconds,
+        logic,
+        &ModeEvents::default(),
+        throttle,
+        0.0,
+        None,
+        false,
+    );
 }

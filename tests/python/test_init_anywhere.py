@@ -8,16 +8,16 @@ the valve at its end, the inlet started in ramjet mode and the turbofan's spools
 forced mode that cannot run (ramjet only below ramjet.ignitionMach) refuses
 fmi2ExitInitializationMode with a message naming control.mode and flight.Mach.
 
-Engines: the high-Mach turbofan tbcc_turbofan.json with limits.Tt2Max 800 K, and the FMU's
-default parameters.
+Engines: the FMU's default parameters (the high-Mach turbofan tbcc_turbofan.json, limits.Tt2Max
+800 K) and pyCycle's mixed-flow turbofan pycycle_mixedflow.json with limits.Tt2Max 580 K.
 """
 
 import pytest
 
 from test_tbcc_physics import constant_q_altitude
 
-HIGH_MACH = {"engine.definition": "tbcc_turbofan.json", "limits.Tt2Max": 800.0}
 DEFAULT = {}
+MIXED_FLOW = {"engine.definition": "pycycle_mixedflow.json", "limits.Tt2Max": 580.0}
 SETTLE_TIME = 20.0
 STEP = 0.05
 COMPARED = {
@@ -57,7 +57,7 @@ def start(make_slave, parameters, mach, altitude, mode, throttle, afterburner):
     return slave
 
 
-@pytest.mark.parametrize("parameters", [HIGH_MACH, DEFAULT], ids=["high-Mach", "default"])
+@pytest.mark.parametrize("parameters", [DEFAULT, MIXED_FLOW], ids=["default", "mixed-flow"])
 @pytest.mark.parametrize("mach, altitude, mode, throttle, afterburner, expected", STARTS)
 def test_the_first_outputs_are_the_settled_ones(
     make_slave, parameters, mach, altitude, mode, throttle, afterburner, expected
@@ -90,7 +90,7 @@ def test_the_first_outputs_are_the_settled_ones(
     assert deviations[worst] <= 0.01, (worst, first[worst], settled[worst])
 
 
-@pytest.mark.parametrize("parameters", [HIGH_MACH, DEFAULT], ids=["high-Mach", "default"])
+@pytest.mark.parametrize("parameters", [DEFAULT, MIXED_FLOW], ids=["default", "mixed-flow"])
 def test_ramjet_only_below_its_ignition_mach_refuses_initialization(make_slave, parameters):
     slave = start(make_slave, parameters, 1.0, 5_000.0, 2, 1.0, 0.0)
     with pytest.raises(Exception):
@@ -115,6 +115,6 @@ def test_parameters_set_in_initialization_mode_take_effect(make_slave):
         slave.slave.exitInitializationMode()
         return slave.get(["thrust.installed"])["thrust.installed"]
 
-    high_mach = {"engine.definition": "tbcc_turbofan.json"}
-    assert first_thrust({}, high_mach) == first_thrust(high_mach, {})
-    assert first_thrust({}, high_mach) != first_thrust({}, {})
+    mixed_flow = {"engine.definition": "pycycle_mixedflow.json"}
+    assert first_thrust({}, mixed_flow) == first_thrust(mixed_flow, {})
+    assert first_thrust({}, mixed_flow) != first_thrust({}, {})
