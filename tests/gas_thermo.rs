@@ -173,3 +173,38 @@ fn jet_a_stoichiometric_ratio_and_products() {
         .gas_constant();
     assert!(r_ch4 > full.gas_constant());
 }
+
+/// The inverses T(h), T(s0) (Halley steps ended at 1e-5, src/gas/thermo.rs) against the
+/// polynomials, scanned every 0.01 K over the whole range 120 K to 3000 K for air and for
+/// products from lean to stoichiometric: the worst relative error must stay below 1e-12
+/// (the bound the inverses are claimed to hold is 1e-9; the estimate is 1e-14).
+#[test]
+fn inverses_hold_1e_12_over_a_dense_scan_of_the_range() {
+    let model = GasModel::thermally_perfect_jet_a();
+    let stoichiometric = model.stoichiometric_fuel_air_ratio();
+    let mut worst = (0.0_f64, "", 0.0, 0.0);
+    for share in [0.0, 0.1, 0.25, 0.5, 0.75, 1.0] {
+        let gas = model.gas(share * stoichiometric).unwrap();
+        let steps = 288_000;
+        for i in 0..=steps {
+            let t = 120.0 + 2880.0 * i as f64 / steps as f64;
+            let from_h = gas
+                .temperature_from_enthalpy(gas.enthalpy(t).unwrap())
+                .unwrap();
+            let from_s0 = gas
+                .temperature_from_entropy_function(gas.entropy_function(t).unwrap())
+                .unwrap();
+            for (which, back) in [("T(h)", from_h), ("T(s0)", from_s0)] {
+                let error = (back / t - 1.0).abs();
+                if error > worst.0 {
+                    worst = (error, which, share, t);
+                }
+            }
+        }
+    }
+    println!(
+        "worst relative error {:.2e} of {} at {:.2} of stoichiometric, {:.2} K",
+        worst.0, worst.1, worst.2, worst.3
+    );
+    assert!(worst.0 < 1e-12, "{worst:?}");
+}

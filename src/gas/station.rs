@@ -220,19 +220,30 @@ impl FlowStation {
         let m2 = mach * mach;
         let tt = self.total_temperature;
         let residual = |t: f64| {
-            let p = gas.props_unchecked(t);
-            let cv = p.cp - r;
-            let a2 = p.cp / cv * r * t;
-            let da2_dt = r * p.cp / cv - r * r * t * p.dcp_dt / (cv * cv);
+            let (h, cp, dcp_dt) = gas.enthalpy_and_derivatives_unchecked(t);
+            let cv = cp - r;
+            let a2 = cp / cv * r * t;
+            let da2_dt = r * cp / cv - r * r * t * dcp_dt / (cv * cv);
             (
-                m2 * a2 - 2.0 * (self.total_enthalpy - p.h),
-                m2 * da2_dt + 2.0 * p.cp,
+                m2 * a2 - 2.0 * (self.total_enthalpy - h),
+                m2 * da2_dt + 2.0 * cp,
             )
         };
         let gamma_t = gas.cp_unchecked(tt) / (gas.cp_unchecked(tt) - r);
         let guess = tt / (1.0 + 0.5 * (gamma_t - 1.0) * m2);
         let (t_min, _) = gas.temperature_range();
-        if residual(t_min).0 > 0.0 {
+        let root = newton_with_exit(
+            "static temperature from Mach number",
+            residual,
+            t_min,
+            tt,
+            guess,
+            MACH_NEWTON_EXIT,
+        );
+        // Only a root that ends on the lower bracket can lie below the gas range, so the
+        // range is checked there and not on every call.
+        let near_floor = root.as_ref().map_or(true, |&t| t <= t_min * (1.0 + 1e-9));
+        if near_floor && residual(t_min).0 > 0.0 {
             // Static temperature would fall below the gas model's range.
             let state = self.static_state_unchecked(t_min);
             return Err(GasError::OutOfRange(RangeError {
@@ -242,14 +253,7 @@ impl FlowStation {
                 max: state.mach,
             }));
         }
-        newton_with_exit(
-            "static temperature from Mach number",
-            residual,
-            t_min,
-            tt,
-            guess,
-            MACH_NEWTON_EXIT,
-        )
+        root
     }
 
     /// Static state at Mach number `mach` (0 to [`MAX_MACH`]).

@@ -47,10 +47,21 @@ pub const THERMALLY_PERFECT_MAX_TEMPERATURE: f64 = 3000.0;
 /// Temperature range accepted by the calorically perfect gas, K.
 pub const CALORICALLY_PERFECT_TEMPERATURE_RANGE: (f64, f64) = (1.0, 10_000.0);
 
-/// Relative Newton step that ends the inverses T(h), T(s0): the next error is then
-/// below |f''/(2 f')| T (1e-7)^2, with |f''/f'| at most 1/T for s0 and cp'/cp < 1e-3/K
-/// for h, i.e. under 1e-13 relative.
-const INVERSE_NEWTON_EXIT: f64 = 1e-7;
+/// Relative Halley step that ends the inverses T(h), T(s0). Halley's method (Halley's
+/// rational step, e.g. Press et al., *Numerical Recipes*, 3rd ed., section 9.4) has the
+/// error after a step of relative size d of about |f'''/(6 f') - (f''/(2 f'))^2| T^2 d^3;
+/// with |f''/f'| T at most 3 (cp'/cp < 1e-3/K up to 3000 K for h; 1 + T cp'/cp for s0) and
+/// |f'''/f'| T^2 of the same order, that is under 10 d^3 = 1e-14 relative.
+/// tests/gas_thermo.rs scans the range densely and asserts 1e-12.
+const INVERSE_HALLEY_EXIT: f64 = 1e-5;
+
+/// The slope that turns a Newton step into Halley's: x - f / (f' - f f'' / (2 f')).
+/// The bracketed Newton kernel then takes cubically converging steps, keeping its
+/// bisection safeguard.
+#[inline]
+fn halley_slope(value: f64, slope: f64, curvature: f64) -> f64 {
+    slope - value * curvature / (2.0 * slope)
+}
 
 /// Which gas model a [`Gas`] uses.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -195,6 +206,24 @@ impl Polynomials {
             h: h_poly(a, t),
             s0: s0_poly(a, t),
             dcp_dt: dcp_poly(a, t),
+        }
+    }
+
+    /// h, cp and dcp/dT at any T > 0 (as [`Self::props`], without the logarithm of s0).
+    #[inline]
+    fn enthalpy_and_derivatives(&self, t: f64) -> (f64, f64, f64) {
+        match self.coefficients(t) {
+            Some(a) => (h_poly(a, t), cp_poly(a, t), dcp_poly(a, t)),
+            None => (self.h(t), self.floor[0], 0.0),
+        }
+    }
+
+    /// s0, cp and dcp/dT at any T > 0 (as [`Self::props`], without h).
+    #[inline]
+    fn entropy_function_and_derivatives(&self, t: f64) -> (f64, f64, f64) {
+        match self.coefficients(t) {
+            Some(a) => (s0_poly(a, t), cp_poly(a, t), dcp_poly(a, t)),
+            None => (self.s0(t), self.floor[0], 0.0),
         }
     }
 
@@ -395,7 +424,7 @@ impl Gas {
         Ok((self.gamma(t)? * self.gas_constant() * t).sqrt())
     }
 
-    /// Temperature with sensible enthalpy `h` (J/kg), by safeguarded Newton iteration.
+    /// Temperature with sensible enthalpy `h` (J/kg), by safeguarded Halley iteration.
     pub fn temperature_from_enthalpy(&self, h: f64) -> GasResult<f64> {
         match &self.thermo {
             Thermo::CaloricallyPerfect(c) => {
@@ -405,20 +434,23 @@ impl Gas {
             }
             Thermo::ThermallyPerfect(p) => {
                 let [h_min, h_max, _, _] = p.limits;
-                if !(h >= h_min && h <= h_max) {
+                let (lo, hi) = self.temperature_range();
+                // A blend's stored limits can differ from its polynomials' by rounding.
+                let inside = |low: f64, high: f64| h >= low && h <= high;
+                if !(inside(h_min, h_max) || inside(p.h(lo), p.h(hi))) {
                     return Err(self.enthalpy_range_error(h));
                 }
-                let (lo, hi) = self.temperature_range();
                 newton_with_exit(
                     "temperature from enthalpy",
                     |t| {
-                        let props = p.props(t);
-                        (props.h - h, props.cp)
+                        let (value, cp, dcp_dt) = p.enthalpy_and_derivatives(t);
+                        let residual = value - h;
+                        (residual, halley_slope(residual, cp, dcp_dt))
                     },
                     lo,
                     hi,
                     p.guess_from_enthalpy(h),
-                    INVERSE_NEWTON_EXIT,
+                    INVERSE_HALLEY_EXIT,
                 )
             }
         }
@@ -434,7 +466,7 @@ impl Gas {
         })
     }
 
-    /// Temperature with entropy function `s0` (J/(kg K)), by safeguarded Newton iteration.
+    /// Temperature with entropy function `s0` (J/(kg K)), by safeguarded Halley iteration.
     pub fn temperature_from_entropy_function(&self, s0: f64) -> GasResult<f64> {
         let (lo, hi) = self.temperature_range();
         let range_error = || {
@@ -453,22 +485,28 @@ impl Gas {
             }
             Thermo::ThermallyPerfect(p) => {
                 let [_, _, s_min, s_max] = p.limits;
-                if !(s0 >= s_min && s0 <= s_max) {
+                let inside = |low: f64, high: f64| s0 >= low && s0 <= high;
+                if !(inside(s_min, s_max) || inside(p.s0(lo), p.s0(hi))) {
                     return Err(range_error());
                 }
-                // Constant-cp estimate from the lower limit, refined by Newton.
+                // Constant-cp estimate from the lower limit, refined by Halley steps.
                 let cp_guess = p.cp(600.0);
                 let guess = lo * ((s0 - s_min) / cp_guess).exp();
                 newton_with_exit(
                     "temperature from entropy function",
                     |t| {
-                        let props = p.props(t);
-                        (props.s0 - s0, props.cp / t)
+                        let (value, cp, dcp_dt) = p.entropy_function_and_derivatives(t);
+                        let residual = value - s0;
+                        let slope = cp / t;
+                        (
+                            residual,
+                            halley_slope(residual, slope, (dcp_dt - slope) / t),
+                        )
                     },
                     lo,
                     hi,
                     guess,
-                    INVERSE_NEWTON_EXIT,
+                    INVERSE_HALLEY_EXIT,
                 )
             }
         }
@@ -512,6 +550,15 @@ impl Gas {
         match &self.thermo {
             Thermo::CaloricallyPerfect(c) => c.cp * (t / REFERENCE_TEMPERATURE).ln(),
             Thermo::ThermallyPerfect(p) => p.s0(t),
+        }
+    }
+
+    /// h, cp and dcp/dT at T > 0: [`Self::props_unchecked`] without s0 (and its logarithm).
+    #[inline]
+    pub(crate) fn enthalpy_and_derivatives_unchecked(&self, t: f64) -> (f64, f64, f64) {
+        match &self.thermo {
+            Thermo::CaloricallyPerfect(c) => (c.cp * (t - REFERENCE_TEMPERATURE), c.cp, 0.0),
+            Thermo::ThermallyPerfect(p) => p.enthalpy_and_derivatives(t),
         }
     }
 
