@@ -9,7 +9,7 @@
 //!   spilled air in the spillage drag (Wang et al. 2011, eq. 3 bookkeeping).
 //! * Flight path: constant dynamic pressure `q0 = gamma p0 M0^2 / 2` (default 50 kPa), at
 //!   sea level where that needs more than sea-level pressure; the altitude follows from
-//!   the U.S. Standard Atmosphere 1976 pressure by bisection.
+//!   the U.S. Standard Atmosphere 1976 pressure by Newton steps on ln p.
 //! * Defaults (assumed; parameters): ramjet lit from Mach 2 at equivalence ratio 0.8;
 //!   combustor sized at the Mach 2.5 mode transition of the paper on this path for entry
 //!   Mach 0.15 (the sizing of docs/inlet-ramjet-installation.md, section 6); shared
@@ -23,7 +23,7 @@ use super::shared_nozzle::{
     NozzleStream, SharedNozzle, SharedNozzleParameters, SharedNozzleSolution,
 };
 use super::InstallationError;
-use crate::atmosphere::{at_geometric_altitude, HEAT_CAPACITY_RATIO};
+use crate::atmosphere::{at_geometric_altitude, constant_q_point, HEAT_CAPACITY_RATIO};
 use crate::error::RangeError;
 use crate::flight::FlightState;
 use crate::gas::GasModel;
@@ -40,9 +40,9 @@ pub const DEFAULT_DYNAMIC_PRESSURE: f64 = 50_000.0;
 
 /// Geometric altitude (m) where flight at Mach `mach` has dynamic pressure
 /// `dynamic_pressure` (Pa) on the standard day; 0 (sea level) where that needs more than
-/// sea-level pressure. The path ends at [`PATH_CEILING`]. Solved by bisection to 1e-6 m
-/// (the recorded climb of tests/tbcc_regression.rs follows this path to 1e-9; the Newton
-/// solve of [`crate::atmosphere::constant_q_point`] moves it by 5e-9).
+/// sea-level pressure. The path ends at [`PATH_CEILING`]. Solved by the Newton steps on
+/// ln p of [`crate::atmosphere::constant_q_point`] (to 1e-4 m; exact in one step in the
+/// isothermal layers).
 pub fn constant_dynamic_pressure_altitude(
     mach: f64,
     dynamic_pressure: f64,
@@ -65,16 +65,7 @@ pub fn constant_dynamic_pressure_altitude(
         pressure_at(PATH_CEILING)?,
         pressure_at(0.0)?,
     )?;
-    let (mut low, mut high) = (0.0, PATH_CEILING);
-    while high - low > 1e-6 {
-        let middle = 0.5 * (low + high);
-        if pressure_at(middle)? > pressure {
-            low = middle;
-        } else {
-            high = middle;
-        }
-    }
-    Ok(0.5 * (low + high))
+    Ok(constant_q_point(dynamic_pressure, mach, 0.0, 0.0)?.altitude)
 }
 
 /// Largest nozzle exit (and base reference) area over the inlet's capture area.
