@@ -57,10 +57,16 @@ const INVERSE_HALLEY_EXIT: f64 = 1e-5;
 
 /// The slope that turns a Newton step into Halley's: x - f / (f' - f f'' / (2 f')).
 /// The bracketed Newton kernel then takes cubically converging steps, keeping its
-/// bisection safeguard.
+/// bisection safeguard. Far from the root (the correction over half the slope) the plain
+/// Newton slope is kept, so a poor guess never turns into bisection steps.
 #[inline]
 fn halley_slope(value: f64, slope: f64, curvature: f64) -> f64 {
-    slope - value * curvature / (2.0 * slope)
+    let correction = value * curvature / (2.0 * slope);
+    if correction.abs() < 0.5 * slope.abs() {
+        slope - correction
+    } else {
+        slope
+    }
 }
 
 /// Which gas model a [`Gas`] uses.
