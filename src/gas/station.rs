@@ -232,18 +232,7 @@ impl FlowStation {
         let gamma_t = gas.cp_unchecked(tt) / (gas.cp_unchecked(tt) - r);
         let guess = tt / (1.0 + 0.5 * (gamma_t - 1.0) * m2);
         let (t_min, _) = gas.temperature_range();
-        let root = newton_with_exit(
-            "static temperature from Mach number",
-            residual,
-            t_min,
-            tt,
-            guess,
-            MACH_NEWTON_EXIT,
-        );
-        // Only a root that ends on the lower bracket can lie below the gas range, so the
-        // range is checked there and not on every call.
-        let near_floor = root.as_ref().map_or(true, |&t| t <= t_min * (1.0 + 1e-9));
-        if near_floor && residual(t_min).0 > 0.0 {
+        if residual(t_min).0 > 0.0 {
             // Static temperature would fall below the gas model's range.
             let state = self.static_state_unchecked(t_min);
             return Err(GasError::OutOfRange(RangeError {
@@ -253,7 +242,14 @@ impl FlowStation {
                 max: state.mach,
             }));
         }
-        root
+        newton_with_exit(
+            "static temperature from Mach number",
+            residual,
+            t_min,
+            tt,
+            guess,
+            MACH_NEWTON_EXIT,
+        )
     }
 
     /// Static state at Mach number `mach` (0 to [`MAX_MACH`]).
