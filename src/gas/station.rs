@@ -220,13 +220,13 @@ impl FlowStation {
         let m2 = mach * mach;
         let tt = self.total_temperature;
         let residual = |t: f64| {
-            let p = gas.props_unchecked(t);
-            let cv = p.cp - r;
-            let a2 = p.cp / cv * r * t;
-            let da2_dt = r * p.cp / cv - r * r * t * p.dcp_dt / (cv * cv);
+            let (h, cp, dcp_dt) = gas.enthalpy_and_derivatives_unchecked(t);
+            let cv = cp - r;
+            let a2 = cp / cv * r * t;
+            let da2_dt = r * cp / cv - r * r * t * dcp_dt / (cv * cv);
             (
-                m2 * a2 - 2.0 * (self.total_enthalpy - p.h),
-                m2 * da2_dt + 2.0 * p.cp,
+                m2 * a2 - 2.0 * (self.total_enthalpy - h),
+                m2 * da2_dt + 2.0 * cp,
             )
         };
         let gamma_t = gas.cp_unchecked(tt) / (gas.cp_unchecked(tt) - r);
