@@ -20,9 +20,10 @@ const STEPS: u32 = 500;
 const REPEATS: usize = 15;
 
 /// A label, the flight and power, the transition Mach number and the time to fly before
-/// timing, s.
+/// timing, s; the engine is trimmed at `trim_mach` and flown at `mach`.
 struct Scenario {
     label: &'static str,
+    trim_mach: f64,
     mach: f64,
     altitude: f64,
     afterburner: f64,
@@ -33,6 +34,7 @@ struct Scenario {
 const SCENARIOS: [Scenario; 5] = [
     Scenario {
         label: "turbofan, Mach 0.8, sea level, max dry",
+        trim_mach: 0.8,
         mach: 0.8,
         altitude: 0.0,
         afterburner: 0.0,
@@ -41,6 +43,7 @@ const SCENARIOS: [Scenario; 5] = [
     },
     Scenario {
         label: "turbofan, Mach 2.0, 12.5 km, max reheat",
+        trim_mach: 2.0,
         mach: 2.0,
         altitude: 12_527.0,
         afterburner: 1.0,
@@ -49,6 +52,7 @@ const SCENARIOS: [Scenario; 5] = [
     },
     Scenario {
         label: "turbofan, Mach 2.45, 15.4 km, max reheat",
+        trim_mach: 2.45,
         mach: 2.45,
         altitude: 15_370.0,
         afterburner: 1.0,
@@ -56,7 +60,10 @@ const SCENARIOS: [Scenario; 5] = [
         settle: 0.0,
     },
     Scenario {
+        // Trimmed as a turbofan inside the hysteresis band, so the transition starts with the
+        // first step at Mach 2.5.
         label: "transition, Mach 2.5, 15.4 km (valve travel)",
+        trim_mach: 2.45,
         mach: 2.5,
         altitude: 15_370.0,
         afterburner: 1.0,
@@ -65,6 +72,7 @@ const SCENARIOS: [Scenario; 5] = [
     },
     Scenario {
         label: "ramjet, Mach 4.0, 21.4 km",
+        trim_mach: 4.0,
         mach: 4.0,
         altitude: 21_370.0,
         afterburner: 0.0,
@@ -91,8 +99,12 @@ fn run(plant: &Plant, tt2_max: f64, scenario: &Scenario) {
         tt2_max,
         ..ModeSchedule::default()
     };
+    let trim_inputs = EngineInputs {
+        mach: scenario.trim_mach,
+        ..inputs
+    };
     let mut engine = EngineState::new(plant);
-    if let Err(error) = engine.trim(plant, &inputs, &schedule) {
+    if let Err(error) = engine.trim(plant, &trim_inputs, &schedule) {
         println!("  {:<48} trim failed: {error}", scenario.label);
         return;
     }

@@ -41,8 +41,9 @@ fn resident_kib() -> u64 {
         * 4
 }
 
-/// A label, the inputs and parameters to set, and the time to fly before timing, s.
-type Scenario<'a> = (&'a str, &'a [(&'a str, f64)], f64);
+/// A label, the inputs and parameters to set before initialization, the inputs to set after
+/// it, and the time to fly before timing, s.
+type Scenario<'a> = (&'a str, &'a [(&'a str, f64)], &'a [(&'a str, f64)], f64);
 
 /// Sets the inputs of a scenario that the model has (later models add inputs).
 fn apply(instance: &Instance, inputs: &[(&str, f64)]) {
@@ -72,6 +73,7 @@ fn main() {
         (
             "turbofan, Mach 0.8, sea level, max dry",
             &[("flight.Mach", 0.8), ("flight.altitude", 0.0)],
+            &[],
             0.0,
         ),
         (
@@ -81,15 +83,19 @@ fn main() {
                 ("flight.altitude", 12_527.0),
                 ("control.afterburner", 1.0),
             ],
+            &[],
             0.0,
         ),
+        // Initialized as a turbofan at Mach 2.45 (inside the hysteresis band below the
+        // transition Mach 2.5), then flown at 2.5: the transition starts with the first step.
         (
             "transition, Mach 2.5, 15.4 km (the 5 s of valve travel)",
             &[
-                ("flight.Mach", 2.5),
+                ("flight.Mach", 2.45),
                 ("flight.altitude", 15_370.0),
                 ("control.afterburner", 1.0),
             ],
+            &[("flight.Mach", 2.5)],
             0.6,
         ),
         (
@@ -99,6 +105,7 @@ fn main() {
                 ("flight.altitude", 21_370.0),
                 ("transition.Mach", 2.0),
             ],
+            &[],
             6.0,
         ),
     ];
@@ -109,7 +116,7 @@ fn main() {
         None => &[(0, "frozen")],
     };
     for &(chemistry_value, chemistry_name) in chemistries {
-        for (label, inputs, settle) in scenarios {
+        for (label, inputs, after_initialization, settle) in scenarios {
             let label = format!("{label}, {chemistry_name}");
             let instance = fmu.instantiate("bench", false).expect("instantiate");
             apply(&instance, inputs);
@@ -117,6 +124,7 @@ fn main() {
                 assert_eq!(instance.set_integer(&[vr], &[chemistry_value]), OK);
             }
             instance.initialize(0.0, None).expect("initialize");
+            apply(&instance, after_initialization);
             let mut t = 0.0;
             while t < settle - 1e-9 {
                 assert!(
