@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TbccEngine" guid="{b2f7ea21-6773-5e93-211e-61d59e921c3d}" description="Turbine-based combined-cycle engine (parallel turbofan and ramjet sharing a mixed-compression inlet and a nozzle): installed performance for vehicle trajectory simulation" version="0.1.0" generationTool="tbcc FMI export layer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TbccEngine" guid="{138b970b-9b66-7287-1044-a5e832136030}" description="Turbine-based combined-cycle engine (parallel turbofan and ramjet sharing a mixed-compression inlet and a nozzle): installed performance for vehicle trajectory simulation" version="0.1.0" generationTool="tbcc FMI export layer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TbccEngine" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -253,7 +253,7 @@
     <ScalarVariable name="limits.overTemperature" valueReference="57" description="The running turbofan's fan-face temperature is above limits.Tt2Max or its Tt4 above the definition's limit" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="gas.chemistry" valueReference="58" description="Burner chemistry of the turbofan's burner and afterburner and the ramjet combustor: 0 frozen complete-combustion products (fast), 1 chemical equilibrium (NASA CEA method, tabulated; built on first use, about 1 s; the nozzles still expand frozen products, which understates ramjet thrust: docs/gas.md 9.8)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gas.chemistry" valueReference="58" description="Chemistry of the turbofan's burner and afterburner, the ramjet combustor and the nozzles: 0 frozen complete-combustion products (fast), 1 chemical equilibrium (NASA CEA method, tabulated; built on first use, about 1 s): equilibrium burner exits, nozzles expanding with shifting equilibrium (docs/gas.md 9.7)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
   </ModelVariables>
