@@ -351,7 +351,16 @@ fn combined_solves_ramjet_and_turbofan_points_in_the_mode_the_logic_selects() {
     assert_eq!(turbofan["outputs"]["ramjet_flow"], 0.0);
     // A point is trimmed to the steady state of the mode the automatic logic selects
     // there: at Mach 2.6 above the transition Mach the ramjet, settled two seconds later ...
-    let above = ["--mach", "2.6", "--altitude-m", "15870", "--afterburner", "1", "--seconds", "2"];
+    let above = [
+        "--mach",
+        "2.6",
+        "--altitude-m",
+        "15870",
+        "--afterburner",
+        "1",
+        "--seconds",
+        "2",
+    ];
     let o = &combined(&above)["outputs"];
     assert_eq!(o["mode"], 2);
     assert_eq!(o["turbofan_flow"], 0.0);
