@@ -3,6 +3,8 @@
 //! nozzle sized and solved at equilibrium, and the ramjet's thrust frozen and at
 //! equilibrium. Prints the worst case of each comparison.
 
+mod support;
+
 use tbcc::cycle::nozzle;
 use tbcc::flight::FlightState;
 use tbcc::gas::equilibrium::{
@@ -159,16 +161,7 @@ fn nozzle_sized_at_equilibrium_runs_at_design_and_recovers_recombination() {
 #[test]
 fn ramjet_thrust_frozen_and_at_equilibrium() {
     let inlet = Inlet::default_thermally_perfect().unwrap();
-    let transition = FlightState::new(2.5, 20_000.0, 0.0).unwrap();
-    let sizing = inlet.solve(&transition, EngineDemand::Critical).unwrap();
-    let area = sizing
-        .engine_face
-        .with_total_pressure(0.98 * sizing.engine_face.total_pressure())
-        .unwrap()
-        .static_from_mach(0.15)
-        .unwrap()
-        .flow_area(sizing.engine_flow)
-        .unwrap();
+    let area = support::ramjet::combustor_area(&inlet);
     let parameters = RamjetParameters::with_combustor_area(area);
     let frozen = Ramjet::new(GasModel::thermally_perfect_jet_a(), parameters).unwrap();
     let equilibrium = Ramjet::new(

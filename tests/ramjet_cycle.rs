@@ -7,6 +7,8 @@
 //! `F = (1 + f) W0 V9 - W0 V0`. Plus thermal choking, the equivalence-ratio limits and a
 //! thermally perfect sweep behind the inlet.
 
+mod support;
+
 use tbcc::error::RangeError;
 use tbcc::flight::FlightState;
 use tbcc::gas::perfect;
@@ -185,19 +187,8 @@ fn equivalence_ratio_limits_are_errors() {
 
 #[test]
 fn thermally_perfect_ramjet_behind_the_inlet() {
-    // Combustor sized at the mode-transition Mach number of Wang et al. 2011 (2.5), where
-    // the corrected flow is largest, for an entry Mach number of 0.15.
     let inlet = Inlet::default_thermally_perfect().unwrap();
-    let transition = FlightState::new(2.5, 20_000.0, 0.0).unwrap();
-    let sizing = inlet.solve(&transition, EngineDemand::Critical).unwrap();
-    let area = sizing
-        .engine_face
-        .with_total_pressure(0.98 * sizing.engine_face.total_pressure())
-        .unwrap()
-        .static_from_mach(0.15)
-        .unwrap()
-        .flow_area(sizing.engine_flow)
-        .unwrap();
+    let area = support::ramjet::combustor_area(&inlet);
     let ramjet = Ramjet::new(
         GasModel::thermally_perfect_jet_a(),
         RamjetParameters::with_combustor_area(area),

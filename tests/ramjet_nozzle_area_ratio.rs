@@ -4,6 +4,8 @@
 //! the ramjet alone behind the inlet (the combustor sized at Mach 2.5 / 20 km, phi 0.8).
 //! The uncapped nozzle must reach full expansion everywhere on the band.
 
+mod support;
+
 use tbcc::atmosphere::constant_q_point;
 use tbcc::flight::FlightState;
 use tbcc::gas::{Chemistry, GasModel, NozzleRegime};
@@ -15,16 +17,7 @@ const DYNAMIC_PRESSURES_PA: [f64; 3] = [20e3, 50e3, 90e3];
 #[test]
 fn full_expansion_area_ratio_and_the_cost_of_the_cap() {
     let inlet = Inlet::default_thermally_perfect().unwrap();
-    let sizing_flight = FlightState::new(2.5, 20_000.0, 0.0).unwrap();
-    let sizing = inlet.solve(&sizing_flight, EngineDemand::Critical).unwrap();
-    let area = sizing
-        .engine_face
-        .with_total_pressure(0.98 * sizing.engine_face.total_pressure())
-        .unwrap()
-        .static_from_mach(0.15)
-        .unwrap()
-        .flow_area(sizing.engine_flow)
-        .unwrap();
+    let area = support::ramjet::combustor_area(&inlet);
     let capped = RamjetParameters::with_combustor_area(area);
     let uncapped = RamjetParameters {
         max_nozzle_area_ratio: 100.0,
