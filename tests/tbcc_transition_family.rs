@@ -295,8 +295,7 @@ fn ci_grid() -> Vec<Flight> {
 
 /// The flights of the CI grid that do not meet the criteria yet, as (transition.Mach, Mach
 /// per second, throttle): see [`transitions_not_yet_met`] for their figures.
-const NOT_MET: [(f64, f64, f64); 8] = [
-    (2.0, 0.0, 0.6),
+const NOT_MET: [(f64, f64, f64); 7] = [
     (2.0, 0.05, 0.6),
     (2.0, -0.05, 0.6),
     (2.0, -0.05, 0.8),
@@ -310,13 +309,13 @@ fn not_met(flight: &Flight) -> bool {
     NOT_MET.contains(&(flight.transition_mach, flight.rate, flight.throttle))
 }
 
-/// The 16 flights of the CI grid that meet the criteria today (worst: deviation 4.6 %,
+/// The 17 flights of the CI grid that meet the criteria today (worst: deviation 4.6 %,
 /// forward at transition.Mach 3.0, +0.05 Mach/s, throttle 0.8; after-drop 3.5 %, forward at
 /// 2.5, +0.05 Mach/s, throttle 0.8).
 #[test]
 fn transitions_hold_installed_thrust_where_met() {
     let flights: Vec<Flight> = ci_grid().into_iter().filter(|f| !not_met(f)).collect();
-    assert_eq!(flights.len(), 16);
+    assert_eq!(flights.len(), 17);
     run(&flights);
 }
 
@@ -324,15 +323,15 @@ fn transitions_hold_installed_thrust_where_met() {
 /// - reverse at transition.Mach 2.0 (starts at 1.9): the valve's 5 s stroke at 0.05 Mach/s
 ///   takes the flight below the ramjet's ignition Mach 1.8 with the valve at 0.6, and the
 ///   blow-out leaves the turbofan, its lever drawn down while the lean ramjet gave too much
-///   thrust, with negative installed thrust until it spools up: deviation 126 % (throttle
-///   0.6 and 0.8), after-drop 20 % / 5.1 %;
-/// - forward at 2.0, throttle 0.6: deviation 13.7 % at constant Mach, 19.8 % accelerating
-///   (a 4.5 kN step of installation drag as the ramjet duct opens, faster than the turbofan
-///   lever can follow, with the ramjet already at its lean limit);
-/// - reverse at 2.5: deviation 15 % / 9 %, after-drop 36 % / 29 %; reverse at 3.0,
-///   throttle 0.6: after-drop 25 % (the ramjet's throttle schedule and the turbofan's give
+///   thrust, with negative installed thrust until it spools up: deviation 106 % (throttle
+///   0.6 and 0.8), after-drop 4.9 % / 0 %;
+/// - forward at 2.0, +0.05 Mach/s, throttle 0.6: deviation 5.1 % (the ramjet already at its
+///   lean limit as the ramjet duct opens; at constant Mach the same flight holds 4.4 %);
+/// - reverse at 2.5: deviation 15 % / 9 %, after-drop 25 % / 21 %; reverse at 3.0,
+///   throttle 0.6: after-drop 13 % (the ramjet's throttle schedule and the turbofan's give
 ///   different thrust at one throttle: issue 14 item 4, not done);
 /// - forward at 3.0 and +0.05 Mach/s, throttle 0.6: after-drop 6.2 % (the same).
+/// Figures on main after the inlet's spillage/bypass rule was merged.
 #[test]
 #[ignore = "criteria not met yet on these flights: see the table it prints"]
 fn transitions_not_yet_met() {
