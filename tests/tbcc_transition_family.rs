@@ -331,6 +331,7 @@ fn transitions_hold_installed_thrust_where_met() {
 ///   throttle 0.6: after-drop 13 % (the ramjet's throttle schedule and the turbofan's give
 ///   different thrust at one throttle: issue 14 item 4, not done);
 /// - forward at 3.0 and +0.05 Mach/s, throttle 0.6: after-drop 6.2 % (the same).
+///
 /// Figures on main after the inlet's spillage/bypass rule was merged.
 #[test]
 #[ignore = "criteria not met yet on these flights: see the table it prints"]
