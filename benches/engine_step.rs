@@ -1,7 +1,7 @@
 //! Cost of one 10 ms engine sub-step (`EngineState::advance`, what fmi2DoStep at a 10 ms
 //! communication step runs once, without the FMI layer) in each mode and through the
-//! transition, for the repository's default engine and for the high-Mach turbofan
-//! `tbcc_turbofan.json`, with the work behind each figure: Newton solves, iterations,
+//! transition, for the repository's default engine (the high-Mach `tbcc_turbofan.json`) and
+//! for pyCycle's mixed-flow `pycycle_mixedflow.json`, with the work behind each figure: Newton solves, iterations,
 //! residual evaluations (one element chain each for the turbofan), finite-difference
 //! Jacobians and scalar gas inversions per step, from `tbcc::solver::counters`. Each
 //! timing is the median of repeated runs of the same 500 steps from a saved state, with
@@ -166,13 +166,14 @@ fn run(plant: &Plant, tt2_max: f64, scenario: &Scenario) {
 }
 
 fn main() {
-    // (definition file, fan-face temperature limit of the schedule, K)
+    // (definition file, fan-face temperature limit of the schedule, K): the default engine
+    // and pyCycle's mixed-flow turbofan, the validation case.
     let engines = [
         (
             tbcc::tbcc::plant::DEFAULT_DEFINITION_FILE,
             ModeSchedule::default().tt2_max,
         ),
-        ("tbcc_turbofan.json", 800.0),
+        ("pycycle_mixedflow.json", 580.0),
     ];
     for (definition_file, tt2_max) in engines {
         let parameters = PlantParameters {
