@@ -50,14 +50,34 @@ pub enum ModeCommand {
 }
 
 impl ModeCommand {
+    /// Every command with its name, at the index of its code (the FMU's Integer input).
+    const CODES: [(ModeCommand, &'static str); 3] = [
+        (ModeCommand::Automatic, "automatic"),
+        (ModeCommand::TurbofanOnly, "turbofan only"),
+        (ModeCommand::RamjetOnly, "ramjet only"),
+    ];
+
     /// From the FMU's Integer input; `None` for a value outside 0..=2.
     pub fn from_code(code: i32) -> Option<Self> {
-        match code {
-            0 => Some(ModeCommand::Automatic),
-            1 => Some(ModeCommand::TurbofanOnly),
-            2 => Some(ModeCommand::RamjetOnly),
-            _ => None,
-        }
+        let index = usize::try_from(code).ok()?;
+        Self::CODES.get(index).map(|&(command, _)| command)
+    }
+
+    fn index(self) -> usize {
+        Self::CODES
+            .iter()
+            .position(|&(command, _)| command == self)
+            .expect("every command is listed")
+    }
+
+    /// The FMU's Integer input `control.mode` for this command.
+    pub fn code(self) -> i32 {
+        self.index() as i32
+    }
+
+    /// What the command asks for, in words (for messages).
+    pub fn name(self) -> &'static str {
+        Self::CODES[self.index()].1
     }
 }
 

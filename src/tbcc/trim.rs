@@ -34,8 +34,8 @@ pub const CHOKING_APPROACH_STEPS: usize = 10;
 #[error(
     "control.mode = {} ({}) cannot run at flight.Mach = {mach}, flight.altitude = {altitude} m: \
      {why}",
-    command_code(*command),
-    command_name(*command)
+    command.code(),
+    command.name()
 )]
 pub struct ModeCannotRun {
     pub command: ModeCommand,
@@ -43,22 +43,6 @@ pub struct ModeCannotRun {
     /// m.
     pub altitude: f64,
     pub why: String,
-}
-
-fn command_code(command: ModeCommand) -> i32 {
-    match command {
-        ModeCommand::Automatic => 0,
-        ModeCommand::TurbofanOnly => 1,
-        ModeCommand::RamjetOnly => 2,
-    }
-}
-
-fn command_name(command: ModeCommand) -> &'static str {
-    match command {
-        ModeCommand::Automatic => "automatic",
-        ModeCommand::TurbofanOnly => "turbofan only",
-        ModeCommand::RamjetOnly => "ramjet only",
-    }
 }
 
 /// The sequence at its end for `command` in `flight`, from its take-off state; an error
