@@ -6,7 +6,8 @@
 //! Run with `cargo bench --bench inlet`. Each figure is the median over repeats of the
 //! mean time per call across a sweep of flight Mach numbers from 0 to 5 (subsonic,
 //! transonic, below, at and above design) at 15 km, with engine demands that exercise the
-//! critical, supercritical, bypass and unstarted branches.
+//! critical, supercritical, bypass and unstarted branches, with the scalar gas solves and
+//! their function evaluations per solution (`tbcc::solver::counters`).
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -21,6 +22,7 @@ use tbcc::installation::{
     DEFAULT_DYNAMIC_PRESSURE,
 };
 use tbcc::ramjet::{Ramjet, RamjetParameters};
+use tbcc::solver::counters;
 
 const MACH_POINTS: usize = 101;
 const SWEEPS_PER_REPEAT: usize = 5;
@@ -78,7 +80,17 @@ fn main() {
                 }
             }
         });
-        println!("  {label:<42} {us:8.2} us per solution");
+        // The work behind the figure: scalar gas solves and their evaluations per solution.
+        let before = counters::snapshot();
+        for (flight, w2c) in flights.iter().zip(&critical) {
+            let _ = black_box(inlet.solve(flight, EngineDemand::CorrectedFlow(factor * w2c)));
+        }
+        let work = counters::snapshot() - before;
+        println!(
+            "  {label:<42} {us:8.2} us per solution; {:.0} gas solves ({:.0} evaluations)",
+            work.gas_inversions as f64 / MACH_POINTS as f64,
+            work.gas_inversion_evaluations as f64 / MACH_POINTS as f64
+        );
     }
     let solutions: Vec<_> = flights
         .iter()

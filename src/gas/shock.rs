@@ -22,7 +22,7 @@
 
 use super::error::{GasError, GasResult};
 use super::perfect;
-use super::solve::{golden_maximum, illinois, newton_increasing};
+use super::solve::{illinois, newton_increasing, try_newton_increasing};
 use super::station::{FlowStation, StaticState};
 use super::thermo::Gas;
 use crate::error::RangeError;
@@ -185,7 +185,7 @@ fn normal_jump(gas: &Gas, before: &StaticState, normal_velocity: f64) -> GasResu
                 1.0 / perfect::normal_shock(gamma, normal_mach)?.density_ratio
             }
         }
-        None => thermally_perfect_density_ratio(gas, t1, p1, rho1, normal_velocity)?,
+        None => thermally_perfect_density_ratio(gas, t1, p1, rho1, normal_velocity)?.0,
     };
     let momentum_flux = rho1 * normal_velocity * normal_velocity;
     let pressure = p1 + momentum_flux * (1.0 - density_ratio);
@@ -198,83 +198,173 @@ fn normal_jump(gas: &Gas, before: &StaticState, normal_velocity: f64) -> GasResu
     })
 }
 
+/// The energy equation G(eps) = 0 of a normal shock in a thermally perfect gas (module
+/// notes) at the upstream static state T1, p1, rho1 and normal velocity u1.
+struct JumpEquation<'a> {
+    gas: &'a Gas,
+    t1: f64,
+    p1: f64,
+    rho1: f64,
+    props1: super::thermo::Props,
+    /// u1^2.
+    u2: f64,
+    /// Normal momentum flux rho1 u1^2.
+    m: f64,
+}
+
+impl JumpEquation<'_> {
+    /// G, dG/deps at fixed u1, and dG/dm at fixed eps (m = rho1 u1^2).
+    fn residual(&self, eps: f64) -> (f64, f64, f64) {
+        let (t1, p1, rho1, m) = (self.t1, self.p1, self.rho1, self.m);
+        let rho_r = rho1 * self.gas.gas_constant();
+        let t2 = (p1 + m * (1.0 - eps)) * eps / rho_r;
+        let dt2 = (p1 + m * (1.0 - 2.0 * eps)) / rho_r;
+        let props2 = self.gas.props_unchecked(t2);
+        let dt = t2 - t1;
+        // Divided difference of h between T1 and T2 and its derivative in T2.
+        let (slope, dslope) = if dt.abs() > 1e-7 * t1 {
+            let slope = (props2.h - self.props1.h) / dt;
+            (slope, (props2.cp - slope) / dt)
+        } else {
+            (0.5 * (self.props1.cp + props2.cp), 0.5 * props2.dcp_dt)
+        };
+        let factor = (m * eps - p1) / rho_r;
+        let value = slope * factor - 0.5 * self.u2 * (1.0 + eps);
+        let derivative = dslope * dt2 * factor + slope * m / rho_r - 0.5 * self.u2;
+        let by_flux = dslope * (1.0 - eps) * eps / rho_r * factor + slope * eps / rho_r
+            - 0.5 * (1.0 + eps) / rho1;
+        (value, derivative, by_flux)
+    }
+}
+
 /// Density ratio rho1/rho2 across a normal shock in a thermally perfect gas (see the
-/// module notes for the equation G(eps) = 0). Returns 1 for a sonic or subsonic
-/// normal component (no shock).
+/// module notes for the equation G(eps) = 0) and its derivative in the normal velocity
+/// u1 (from dG = 0: deps/du1 = -(dG/dm) 2 rho1 u1 / (dG/deps)). Returns (1, 0) for a
+/// sonic or subsonic normal component (no shock).
 fn thermally_perfect_density_ratio(
     gas: &Gas,
     t1: f64,
     p1: f64,
     rho1: f64,
     u1: f64,
-) -> GasResult<f64> {
+) -> GasResult<(f64, f64)> {
     let r = gas.gas_constant();
     let props1 = gas.props_unchecked(t1);
     let gamma1 = props1.cp / (props1.cp - r);
     let u2 = u1 * u1;
     if u2 <= gamma1 * r * t1 {
-        return Ok(1.0);
+        return Ok((1.0, 0.0));
     }
-    let m = rho1 * u2;
-    let lower = p1 / m;
-    let h1 = props1.h;
-    let residual = |eps: f64| {
-        let t2 = (p1 + m * (1.0 - eps)) * eps / (rho1 * r);
-        let dt2 = (p1 + m * (1.0 - 2.0 * eps)) / (rho1 * r);
-        let props2 = gas.props_unchecked(t2);
-        let dt = t2 - t1;
-        // Divided difference of h between T1 and T2 and its derivative in T2.
-        let (slope, dslope) = if dt.abs() > 1e-7 * t1 {
-            let slope = (props2.h - h1) / dt;
-            (slope, (props2.cp - slope) / dt)
-        } else {
-            (0.5 * (props1.cp + props2.cp), 0.5 * props2.dcp_dt)
-        };
-        let factor = (m * eps - p1) / (rho1 * r);
-        let value = slope * factor - 0.5 * u2 * (1.0 + eps);
-        let derivative = dslope * dt2 * factor + slope * m / (rho1 * r) - 0.5 * u2;
-        (value, derivative)
+    let equation = JumpEquation {
+        gas,
+        t1,
+        p1,
+        rho1,
+        props1,
+        u2,
+        m: rho1 * u2,
     };
     // Calorically perfect estimate with gamma at T1.
     let normal_mach2 = u2 / (gamma1 * r * t1);
     let guess = ((gamma1 - 1.0) * normal_mach2 + 2.0) / ((gamma1 + 1.0) * normal_mach2);
-    newton_increasing(
+    let eps = newton_increasing(
         "density ratio across a normal shock",
-        residual,
-        lower,
+        |eps| {
+            let (value, derivative, _) = equation.residual(eps);
+            (value, derivative)
+        },
+        p1 / equation.m,
         1.0,
         guess,
-    )
+    )?;
+    let (_, derivative, by_flux) = equation.residual(eps);
+    Ok((eps, -by_flux * 2.0 * rho1 * u1 / derivative))
 }
 
-/// Deflection produced by wave angle `beta` in a thermally perfect gas.
-fn thermally_perfect_deflection(gas: &Gas, before: &StaticState, beta: f64) -> GasResult<f64> {
-    let u1 = before.velocity * beta.sin();
-    let eps = thermally_perfect_density_ratio(
+/// Deflection produced by wave angle `beta` in a thermally perfect gas and its
+/// derivative in `beta`: theta = beta - atan(eps tan beta), eps of the normal component
+/// u1 = V sin beta.
+fn thermally_perfect_deflection(
+    gas: &Gas,
+    before: &StaticState,
+    beta: f64,
+) -> GasResult<(f64, f64)> {
+    let (sin, cos) = beta.sin_cos();
+    let tan = sin / cos;
+    let (eps, deps_du1) = thermally_perfect_density_ratio(
         gas,
         before.temperature,
         before.pressure,
         before.density,
-        u1,
+        before.velocity * sin,
     )?;
-    Ok(beta - (eps * beta.tan()).atan())
+    let q = eps * tan;
+    let dq = deps_du1 * before.velocity * cos * tan + eps / (cos * cos);
+    Ok((beta - q.atan(), 1.0 - dq / (1.0 + q * q)))
 }
 
+/// Width of the first step from the calorically perfect estimate of the angle of maximum
+/// deflection towards the thermally perfect one, rad (doubled until it brackets it).
+const MAX_DEFLECTION_SEARCH_STEP: f64 = 0.01;
+/// Bracket width at which the angle of maximum deflection is taken as found, rad (the
+/// deflection there is then exact to about its curvature times the square of it).
+const MAX_DEFLECTION_ANGLE_TOLERANCE: f64 = 1e-10;
+
+/// The maximum deflection: the root of d theta / d beta (positive on the weak branch,
+/// negative on the strong one) by the Illinois method, bracketed outward from the
+/// calorically perfect angle of maximum deflection at gamma(T1).
 fn thermally_perfect_max_deflection(gas: &Gas, before: &StaticState) -> GasResult<MaxDeflection> {
-    let mach_angle = (1.0 / before.mach).asin();
-    let (wave_angle, deflection) = golden_maximum(
-        |beta| thermally_perfect_deflection(gas, before, beta),
-        mach_angle,
-        FRAC_PI_2,
-        1e-10,
+    let mach_angle = (1.0 / before.mach).min(1.0).asin();
+    let slope = |beta: f64| Ok(thermally_perfect_deflection(gas, before, beta)?.1);
+    let gamma1 = gas.gamma(before.temperature)?;
+    let (_, estimate) = perfect::max_deflection(gamma1, before.mach)?;
+    let at_estimate = slope(estimate)?;
+    // Towards the strong branch when the slope is still positive, else towards the weak.
+    let (limit, rising) = if at_estimate > 0.0 {
+        (FRAC_PI_2, true)
+    } else {
+        (mach_angle, false)
+    };
+    let mut step = MAX_DEFLECTION_SEARCH_STEP;
+    let (mut inner, mut at_inner) = (estimate, at_estimate);
+    let (outer, at_outer) = loop {
+        // Short of the limit itself, where tan beta or the shock strength vanish.
+        let outer = if rising {
+            (inner + step).min(0.5 * (inner + limit))
+        } else {
+            (inner - step).max(0.5 * (inner + limit))
+        };
+        let at_outer = slope(outer)?;
+        if at_outer == 0.0 || (at_outer > 0.0) != rising {
+            break (outer, at_outer);
+        }
+        if (outer - limit).abs() <= MAX_DEFLECTION_ANGLE_TOLERANCE {
+            return Err(GasError::NoConvergence {
+                quantity: "angle of maximum oblique-shock deflection",
+                residual: at_outer,
+            });
+        }
+        (inner, at_inner) = (outer, at_outer);
+        step *= 2.0;
+    };
+    let wave_angle = illinois(
+        "angle of maximum oblique-shock deflection",
+        slope,
+        inner,
+        at_inner,
+        outer,
+        at_outer,
+        MAX_DEFLECTION_ANGLE_TOLERANCE,
     )?;
     Ok(MaxDeflection {
-        deflection,
+        deflection: thermally_perfect_deflection(gas, before, wave_angle)?.0,
         wave_angle,
     })
 }
 
-/// Weak wave angle for `deflection` in a thermally perfect gas.
+/// Weak wave angle for `deflection` in a thermally perfect gas: Newton's iteration on
+/// theta(beta) (increasing on the weak branch), bracketed between the Mach angle and the
+/// angle of maximum deflection, from the calorically perfect wave angle at gamma(T1).
 fn thermally_perfect_wave_angle(
     gas: &Gas,
     before: &StaticState,
@@ -290,10 +380,9 @@ fn thermally_perfect_wave_angle(
     // if the thermally perfect deflection there already exceeds the target, the weak
     // root lies below it; otherwise locate the true maximum first.
     let gamma1 = gas.gamma(before.temperature)?;
-    let (_, beta_estimate) = perfect::max_deflection(gamma1, mach)?;
+    let (perfect_max, beta_estimate) = perfect::max_deflection(gamma1, mach)?;
     let mut upper = beta_estimate;
-    let mut at_upper = thermally_perfect_deflection(gas, before, upper)?;
-    if at_upper <= deflection {
+    if thermally_perfect_deflection(gas, before, upper)?.0 <= deflection {
         let max = thermally_perfect_max_deflection(gas, before)?;
         if max.deflection < deflection {
             return Err(GasError::ShockDetached {
@@ -303,16 +392,22 @@ fn thermally_perfect_wave_angle(
             });
         }
         upper = max.wave_angle;
-        at_upper = max.deflection;
     }
-    illinois(
+    let midpoint = 0.5 * (mach_angle + upper);
+    let guess = if deflection < perfect_max {
+        perfect::oblique_shock_wave_angle(gamma1, mach, deflection).unwrap_or(midpoint)
+    } else {
+        midpoint
+    };
+    try_newton_increasing(
         "oblique shock wave angle",
-        |beta| Ok(thermally_perfect_deflection(gas, before, beta)? - deflection),
+        |beta| {
+            let (theta, slope) = thermally_perfect_deflection(gas, before, beta)?;
+            Ok((theta - deflection, slope))
+        },
         mach_angle,
-        -deflection,
         upper,
-        at_upper - deflection,
-        1e-14,
+        guess,
     )
 }
 
@@ -329,7 +424,7 @@ mod tests {
         let station = FlowStation::from_total_temperature(gas, 10.0, 1e5, 600.0).unwrap();
         for mach in [1.05, 1.5, 2.0, 3.0, 5.0] {
             let before = station.static_from_mach(mach).unwrap();
-            let eps = thermally_perfect_density_ratio(
+            let (eps, _) = thermally_perfect_density_ratio(
                 &gas,
                 before.temperature,
                 before.pressure,

@@ -44,6 +44,30 @@ pub(crate) fn newton_with_exit(
     guess: f64,
     newton_exit: f64,
 ) -> GasResult<f64> {
+    try_newton_with_exit(quantity, |x| Ok(f(x)), lo, hi, guess, newton_exit)
+}
+
+/// As [`newton_increasing`] for a function whose evaluation may fail (its error ends the
+/// iteration).
+pub(crate) fn try_newton_increasing(
+    quantity: &'static str,
+    f: impl FnMut(f64) -> GasResult<(f64, f64)>,
+    lo: f64,
+    hi: f64,
+    guess: f64,
+) -> GasResult<f64> {
+    try_newton_with_exit(quantity, f, lo, hi, guess, RELATIVE_TOLERANCE)
+}
+
+/// [`newton_with_exit`] for a fallible function, counted.
+fn try_newton_with_exit(
+    quantity: &'static str,
+    mut f: impl FnMut(f64) -> GasResult<(f64, f64)>,
+    lo: f64,
+    hi: f64,
+    guess: f64,
+    newton_exit: f64,
+) -> GasResult<f64> {
     let mut evaluations = 0;
     let counted = |x: f64| {
         evaluations += 1;
@@ -57,7 +81,7 @@ pub(crate) fn newton_with_exit(
 /// The iteration of [`newton_with_exit`].
 fn bracketed_newton(
     quantity: &'static str,
-    mut f: impl FnMut(f64) -> (f64, f64),
+    mut f: impl FnMut(f64) -> GasResult<(f64, f64)>,
     mut lo: f64,
     mut hi: f64,
     guess: f64,
@@ -70,7 +94,7 @@ fn bracketed_newton(
     };
     let mut residual = f64::NAN;
     for _ in 0..MAX_NEWTON_ITERATIONS {
-        let (value, slope) = f(x);
+        let (value, slope) = f(x)?;
         residual = value;
         if value == 0.0 {
             return Ok(x);
