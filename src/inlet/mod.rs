@@ -633,14 +633,24 @@ struct Compression {
 /// rad (8 deg, assumed actuator travel; the shocks' attachment limits it first at low
 /// supersonic Mach numbers).
 const MAX_FIRST_RAMP_OVERTURN: f64 = 8.0 * std::f64::consts::PI / 180.0;
-/// Bisection steps of the over-turn (its fraction to 2^-40).
-const OVERTURN_BISECTIONS: usize = 40;
+/// Width of the over-turn's bracket at which it ends (its fraction to 2^-40).
+const OVERTURN_FRACTION_TOLERANCE: f64 = 1.0 / (1u64 << 40) as f64;
+/// Most compressions the over-turn's root search evaluates.
+const MAX_OVERTURN_EVALUATIONS: usize = 60;
 
 /// Matches the capture to a demand the bypass doors cannot make up: the first ramp turns
 /// beyond its schedule `scheduled` (by up to [`MAX_FIRST_RAMP_OVERTURN`], every ramp
 /// and cowl shock attached: a detaching shock would turn into a normal one at once) until `undumpable` (the supply the doors cannot take, kg/s) vanishes;
 /// when it cannot, the largest attached over-turn. `scheduled_compression` is the
 /// compression at the schedule, `compress` the compression at given deflections.
+///
+/// The root in the over-turn's fraction is bracketed between a fraction that leaves supply
+/// undumpable and one that does not or detaches a shock; the next fraction is the Illinois
+/// regula-falsi point (Dowell & Jarratt 1971) while both ends have values and the midpoint
+/// while the upper end is detached (issue 17: about a fifth of the 40 bisections that found
+/// the same root to the same width). It ends at the bracket width
+/// [`OVERTURN_FRACTION_TOLERANCE`] or at a matched compression whose undumpable supply is
+/// within [`CRITICAL_TOLERANCE`] times 1e-3 of the supply.
 fn overturned_first_ramp(
     scheduled_compression: Compression,
     scheduled: &[f64; OBLIQUE_SHOCKS],
@@ -660,21 +670,56 @@ fn overturned_first_ramp(
         let capturing = compression.capture.mass_flow_ratio > 0.0;
         Ok((attached && capturing).then_some(compression))
     };
-    let (mut low, mut high) = (0.0, 1.0);
+    let tolerance = 1e-3 * CRITICAL_TOLERANCE * scheduled_compression.supply;
+    // The lower end (supply left undumpable) and the upper end with its value, if attached.
+    let (mut low, mut at_low) = (0.0, undumpable(&scheduled_compression));
+    let (mut high, mut at_high): (f64, Option<f64>) = (1.0, None);
     let mut short = scheduled_compression;
     let mut matched = None;
-    for _ in 0..OVERTURN_BISECTIONS {
+    // Which end the last step moved: Illinois halves the value of an end kept twice.
+    let mut moved_low = None;
+    for _ in 0..MAX_OVERTURN_EVALUATIONS {
+        if high - low <= OVERTURN_FRACTION_TOLERANCE {
+            break;
+        }
         let middle = 0.5 * (low + high);
-        match attached_at(middle)? {
-            Some(compression) if undumpable(&compression) > 0.0 => {
-                low = middle;
-                short = compression;
+        let next = match at_high {
+            Some(at_high) => {
+                let falsi = (low * at_high - high * at_low) / (at_high - at_low);
+                if falsi > low && falsi < high {
+                    falsi
+                } else {
+                    middle
+                }
             }
+            None => middle,
+        };
+        match attached_at(next)? {
             Some(compression) => {
-                high = middle;
-                matched = Some(compression);
+                let value = undumpable(&compression);
+                if value > 0.0 {
+                    (low, at_low) = (next, value);
+                    short = compression;
+                    if moved_low == Some(true) {
+                        at_high = at_high.map(|v| 0.5 * v);
+                    }
+                    moved_low = Some(true);
+                } else {
+                    (high, at_high) = (next, Some(value));
+                    matched = Some(compression);
+                    if value >= -tolerance {
+                        break;
+                    }
+                    if moved_low == Some(false) {
+                        at_low *= 0.5;
+                    }
+                    moved_low = Some(false);
+                }
             }
-            None => high = middle,
+            None => {
+                (high, at_high) = (next, None);
+                moved_low = None;
+            }
         }
     }
     Ok(matched.unwrap_or(short))
