@@ -638,44 +638,59 @@ const OVERTURN_FRACTION_TOLERANCE: f64 = 1.0 / (1u64 << 40) as f64;
 /// Most compressions the over-turn's root search evaluates.
 const MAX_OVERTURN_EVALUATIONS: usize = 60;
 
+/// Whether every oblique shock of `compression` is attached and the dividing streamline
+/// starts in the free stream above the ramp tip.
+fn attached(compression: &Compression) -> bool {
+    compression
+        .shock_system
+        .oblique
+        .iter()
+        .all(|zone| zone.wave_angle > 0.0 && zone.wave_angle < 0.5 * std::f64::consts::PI)
+        && compression.capture.mass_flow_ratio > 0.0
+}
+
 /// Matches the capture to a demand the bypass doors cannot make up: the first ramp turns
 /// beyond its schedule `scheduled` (by up to [`MAX_FIRST_RAMP_OVERTURN`], every ramp
 /// and cowl shock attached: a detaching shock would turn into a normal one at once) until `undumpable` (the supply the doors cannot take, kg/s) vanishes;
 /// when it cannot, the largest attached over-turn. `scheduled_compression` is the
 /// compression at the schedule, `compress` the compression at given deflections.
 ///
-/// The root in the over-turn's fraction is bracketed between a fraction that leaves supply
-/// undumpable and one that does not or detaches a shock; the next fraction is the Illinois
-/// regula-falsi point (Dowell & Jarratt 1971) while both ends have values and the midpoint
-/// while the upper end is detached (issue 17: about a fifth of the 40 bisections that found
-/// the same root to the same width). It ends at the bracket width
+/// The full over-turn is tried first: attached and still short, it is the answer (at a
+/// demand far below the supply, the common case). Else the root is bracketed between a
+/// fraction that leaves supply undumpable and one that does not or detaches a shock; the
+/// next fraction is the Illinois regula-falsi point (Dowell & Jarratt 1971) while both
+/// ends have values and the midpoint while the upper end is detached, so that an
+/// attachment limit is bisected as before. It ends at the bracket width
 /// [`OVERTURN_FRACTION_TOLERANCE`] or at a matched compression whose undumpable supply is
-/// within [`CRITICAL_TOLERANCE`] times 1e-3 of the supply.
+/// within [`CRITICAL_TOLERANCE`] times 1e-3 of the supply (issue 17: these replace 40
+/// bisections of the fraction in all but the attachment limit).
 fn overturned_first_ramp(
     scheduled_compression: Compression,
     scheduled: &[f64; OBLIQUE_SHOCKS],
     compress: impl Fn(&[f64; OBLIQUE_SHOCKS]) -> Result<Compression, InletError>,
     undumpable: impl Fn(&Compression) -> f64,
 ) -> Result<Compression, InletError> {
-    let attached_at = |fraction: f64| -> Result<Option<Compression>, InletError> {
+    let at = |fraction: f64| {
         let mut deflections = *scheduled;
         deflections[0] += fraction * MAX_FIRST_RAMP_OVERTURN;
-        let compression = compress(&deflections)?;
-        let attached = compression
-            .shock_system
-            .oblique
-            .iter()
-            .all(|zone| zone.wave_angle > 0.0 && zone.wave_angle < 0.5 * std::f64::consts::PI);
-        // The dividing streamline must still start in the free stream above the ramp tip.
-        let capturing = compression.capture.mass_flow_ratio > 0.0;
-        Ok((attached && capturing).then_some(compression))
+        compress(&deflections)
     };
     let tolerance = 1e-3 * CRITICAL_TOLERANCE * scheduled_compression.supply;
     // The lower end (supply left undumpable) and the upper end with its value, if attached.
     let (mut low, mut at_low) = (0.0, undumpable(&scheduled_compression));
     let (mut high, mut at_high): (f64, Option<f64>) = (1.0, None);
-    let mut short = scheduled_compression;
     let mut matched = None;
+    // The full over-turn first: attached and still short, it is the answer.
+    let full = at(1.0)?;
+    if attached(&full) {
+        let value = undumpable(&full);
+        if value > 0.0 {
+            return Ok(full);
+        }
+        at_high = Some(value);
+        matched = Some(full);
+    }
+    let mut short = scheduled_compression;
     // Which end the last step moved: Illinois halves the value of an end kept twice.
     let mut moved_low = None;
     for _ in 0..MAX_OVERTURN_EVALUATIONS {
@@ -694,32 +709,30 @@ fn overturned_first_ramp(
             }
             None => middle,
         };
-        match attached_at(next)? {
-            Some(compression) => {
-                let value = undumpable(&compression);
-                if value > 0.0 {
-                    (low, at_low) = (next, value);
-                    short = compression;
-                    if moved_low == Some(true) {
-                        at_high = at_high.map(|v| 0.5 * v);
-                    }
-                    moved_low = Some(true);
-                } else {
-                    (high, at_high) = (next, Some(value));
-                    matched = Some(compression);
-                    if value >= -tolerance {
-                        break;
-                    }
-                    if moved_low == Some(false) {
-                        at_low *= 0.5;
-                    }
-                    moved_low = Some(false);
-                }
+        let compression = at(next)?;
+        if !attached(&compression) {
+            (high, at_high) = (next, None);
+            moved_low = None;
+            continue;
+        }
+        let value = undumpable(&compression);
+        if value > 0.0 {
+            (low, at_low) = (next, value);
+            short = compression;
+            if moved_low == Some(true) {
+                at_high = at_high.map(|v| 0.5 * v);
             }
-            None => {
-                (high, at_high) = (next, None);
-                moved_low = None;
+            moved_low = Some(true);
+        } else {
+            (high, at_high) = (next, Some(value));
+            matched = Some(compression);
+            if value >= -tolerance {
+                break;
             }
+            if moved_low == Some(false) {
+                at_low *= 0.5;
+            }
+            moved_low = Some(false);
         }
     }
     Ok(matched.unwrap_or(short))
