@@ -36,7 +36,9 @@
 //!    limit of step 5 is applied there).
 //!
 //! After the turbofan has shut down its spools run down with [`SPOOL_RUNDOWN_TIME`]
-//! (windmilling is not modelled); a relight re-trims it at the flight condition.
+//! (windmilling is not modelled); a relight re-trims it at idle at the flight condition and
+//! its power setting rises to the lever at [`RELIGHT_ACCELERATION_RATE`] (reheat once
+//! there), the spools following by the rotor dynamics.
 //!
 //! A trim that fails (a point the turbofan cannot reach: an R-line or a gas table at its
 //! bound) is remembered with its operating point ([`FailedTrim`], saved with the FMU state):
@@ -74,6 +76,10 @@ use crate::turbofan::{
 pub const SPOOL_RUNDOWN_TIME: f64 = 3.0;
 /// Reheat manifold fill time before light-off, s (the order of Xue et al. 2005).
 pub const AFTERBURNER_FILL_TIME: f64 = 0.4;
+/// Rate at which a relit turbofan's power setting may rise from idle, full throttle per
+/// second: idle to full in 5 s, the acceleration 14 CFR 33.73(b) asks of a turbine engine
+/// (flight idle to 95 % of rated thrust in at most 5 s); the spools lag it by their inertia.
+pub const RELIGHT_ACCELERATION_RATE: f64 = 0.2;
 /// Smallest stream through the shared nozzle, as a fraction of the inlet's engine flow.
 const MIN_STREAM_FRACTION: f64 = 1e-3;
 /// Highest flight Mach number the turbofan is solved at.
@@ -277,6 +283,10 @@ struct TurbofanState {
     speeds: SpoolPair<f64>,
     /// Reheat manifold fill, 0 empty to 1 full (lit).
     afterburner_fill: f64,
+    /// After a relight, the highest throttle the turbofan may run at, rising from idle at
+    /// [`RELIGHT_ACCELERATION_RATE`]; reheat waits for it (`None`: spooled up).
+    #[serde(default)]
+    spool_up: Option<f64>,
     /// The last trim that failed, until a solve succeeds or the turbofan is re-trimmed.
     failed_trim: Option<FailedTrim>,
 }
@@ -487,6 +497,8 @@ impl TurbofanState {
         dt: f64,
         notes: &mut StepNotes,
     ) -> Option<TurbofanFlow> {
+        let setting = self.spool_up_setting(inputs, dt);
+        let inputs = &setting;
         if inputs.afterburner > 0.0 {
             self.afterburner_fill = (self.afterburner_fill + dt / AFTERBURNER_FILL_TIME).min(1.0);
         } else {
@@ -542,12 +554,36 @@ impl TurbofanState {
         }
     }
 
+    /// The relit turbofan's setting this sub-step: the lever of `inputs` capped by the
+    /// spool-up ceiling, no reheat until the ceiling has reached the lever; the ceiling then
+    /// rises by `dt` at [`RELIGHT_ACCELERATION_RATE`].
+    fn spool_up_setting(&mut self, inputs: &EngineInputs, dt: f64) -> EngineInputs {
+        let Some(ceiling) = self.spool_up else {
+            return *inputs;
+        };
+        let setting = EngineInputs {
+            throttle: inputs.throttle.min(ceiling),
+            afterburner: 0.0,
+            ..*inputs
+        };
+        let ceiling = ceiling + RELIGHT_ACCELERATION_RATE * dt;
+        self.spool_up = (ceiling < inputs.throttle).then_some(ceiling);
+        setting
+    }
+
+    /// Whether the turbofan has spooled up from its relight and lit the reheat asked for:
+    /// ready to take the air the reverse transition's valve gives it.
+    fn ready(&self, afterburner: f64) -> bool {
+        self.spool_up.is_none() && (afterburner == 0.0 || self.afterburner_fill >= 1.0)
+    }
+
     /// Spool run-down of a shut-down turbofan.
     fn run_down(&mut self, plant: &Plant, dt: f64) {
         let decay = (-dt / SPOOL_RUNDOWN_TIME).exp();
         self.speeds = self.speeds.map(|s| s * decay);
         self.run = TurbofanRun::ShutDown;
         self.afterburner_fill = 0.0;
+        self.spool_up = None;
         // A relight re-trims from the design point's warm start.
         self.steady.clone_from(&plant.design_solver);
         self.failed_trim = None;
@@ -568,6 +604,7 @@ impl EngineState {
                 steady: plant.design_solver.clone(),
                 speeds: plant.design_speeds,
                 afterburner_fill: 0.0,
+                spool_up: None,
                 failed_trim: None,
             },
             fuel: FuelController::new(plant),
@@ -606,6 +643,7 @@ impl EngineState {
             self.turbofan.run_down(plant, trim::SETTLING_TIME);
         }
         self.turbofan.afterburner_fill = if inputs.afterburner > 0.0 { 1.0 } else { 0.0 };
+        self.turbofan.spool_up = None;
         // Each pass trims the turbofan behind the inlet of the demand of the pass before,
         // until that demand has converged (the turbofan's corrected flow barely moves with
         // the inlet's recovery); a shut-down one asks nothing. A pass also sets the ramjet's
@@ -744,7 +782,7 @@ impl EngineState {
             inputs.throttle,
             performance.installed_thrust,
             ramjet.fuel_limit,
-            ramjet_jet_faster(flight, &split, ramjet.solution.as_ref()),
+            ramjet_jet_faster(flight, turbofan.as_ref(), ramjet.solution.as_ref()),
         );
         Ok(notes)
     }
@@ -768,11 +806,14 @@ impl EngineState {
                 flight_mach: flight.mach,
                 tt2: flight.total_temperature,
                 valve_wait: self.fuel.valve_wait(),
+                turbofan_ready: self.turbofan.ready(inputs.afterburner),
             },
             schedule,
         );
         if notes.events.contains(ModeEvent::TurbofanRelit) {
+            // Relit from windmill: re-trimmed at idle, it spools up to its lever.
             self.turbofan.retrim();
+            self.turbofan.spool_up = Some(0.0);
         }
         Valve {
             position: self.logic.valve_position(),
@@ -1011,22 +1052,28 @@ fn valve_split(
 /// Whether the ramjet's fully expanded jet (its combustor exit expanded isentropically to
 /// ambient pressure) is faster than the turbofan's: with the same ram drag per kilogram of
 /// air, the faster jet makes more thrust of each kilogram the valve gives it (ideal specific
-/// thrust V_j - V0). True when the turbofan's duct does not flow; false without a ramjet
-/// solution or when a jet cannot be expanded.
-fn ramjet_jet_faster(flight: &FlightState, split: &Split, ramjet: Option<&RamjetSolution>) -> bool {
+/// thrust V_j - V0). The turbofan's jet is that of its solved exhaust, whether its duct
+/// flows or not (on the reverse transition the relit turbofan's duct opens from closed).
+/// True when the turbofan is not solved; false without a ramjet solution or when a jet
+/// cannot be expanded.
+fn ramjet_jet_faster(
+    flight: &FlightState,
+    turbofan: Option<&TurbofanFlow>,
+    ramjet: Option<&RamjetSolution>,
+) -> bool {
     let jet_speed = |station: &FlowStation| {
         station
             .static_from_pressure(flight.ambient.pressure.min(station.total_pressure()))
             .map(|jet| jet.velocity)
             .ok()
     };
-    match (ramjet, &split.turbofan_stream) {
+    match (ramjet, turbofan) {
         (None, _) => false,
         (Some(_), None) => true,
         (Some(ramjet), Some(turbofan)) => {
             match (
                 jet_speed(&ramjet.combustor_exit),
-                jet_speed(&turbofan.station),
+                jet_speed(&turbofan.exhaust),
             ) {
                 (Some(ramjet), Some(turbofan)) => ramjet > turbofan,
                 _ => false,

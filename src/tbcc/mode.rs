@@ -26,8 +26,13 @@
 //! valve turns toward would not raise it (where the ramjet cannot carry the turbofan's
 //! thrust); the wait ends at the fan-face temperature limit. The ramjet is lit
 //! an ignition delay after fuel is first scheduled and only at or above its ignition Mach
-//! number; the turbofan is shut down once the valve has closed its duct and relit from
-//! windmill when the reverse transition opens it again. In automatic mode the valve waits
+//! number; the turbofan is shut down once the valve has closed its duct. Below
+//! transition.Mach, inside the hysteresis band, the automatic sequence relights it from
+//! windmill on standby behind its closed duct (mode still ramjet), so that it has spooled up
+//! when the reverse transition starts: on the way back the valve opens the turbofan's duct
+//! only once it has spooled up to its lever (Wang et al. 2011 bring the turbofan down to
+//! idle and stop it while the ramjet takes over; the reverse brings it up before the ramjet
+//! gives way), and the ramjet holds the thrust meanwhile. In automatic mode the valve waits
 //! for the ramjet's flame; a forced mode (`TurbofanOnly`, `RamjetOnly`) shuts the other
 //! engine down at once and strokes the valve regardless, so that ramjet-only below the
 //! ignition Mach number leaves no engine burning (`Mode::ShutDown`). The fuel schedules that
@@ -154,6 +159,10 @@ pub struct ModeInputs {
     /// ([`super::controller::FuelController::valve_wait`]: thrust short of the transition's
     /// reference, and more air for the ramjet would not help): both engines run in parallel.
     pub valve_wait: bool,
+    /// The running turbofan has spooled up from its relight to its lever (always true for
+    /// one that was never shut down): on the reverse transition the valve opens its duct
+    /// only then.
+    pub turbofan_ready: bool,
 }
 
 /// The sequence's state: a dynamic state of the engine, captured by FMU states.
@@ -267,7 +276,7 @@ impl ModeLogic {
     /// head for the other engine until that engine alone runs.
     pub fn transition_running(&self) -> bool {
         match self.heading {
-            Heading::ToRamjet => self.turbofan_running || self.valve < 1.0,
+            Heading::ToRamjet => self.valve < 1.0,
             Heading::ToTurbofan => self.ramjet_lit || self.valve > 0.0,
         }
     }
@@ -276,6 +285,8 @@ impl ModeLogic {
         match (self.turbofan_running, self.ramjet_lit) {
             (true, false) if self.valve == 0.0 => Mode::Turbofan,
             (false, true) if self.valve == 1.0 => Mode::Ramjet,
+            // The turbofan on standby behind its closed duct.
+            (true, true) if self.valve == 1.0 && self.heading == Heading::ToRamjet => Mode::Ramjet,
             (false, false) => Mode::ShutDown,
             _ => Mode::Transition,
         }
@@ -340,7 +351,7 @@ impl ModeLogic {
             self.ignition_timer = 0.0;
         }
         // The valve turns the flow toward the ramjet once it burns (or when forced), and
-        // back toward the turbofan at once: the turbofan relights from windmill. In the
+        // back toward the turbofan once it has been relit and has spooled up. In the
         // automatic sequence it waits while the fuel controller asks it to (the thrust short
         // of the transition's reference): both engines then run in parallel, the turbofan
         // keeping its share, until the ramjet can carry more (stronger with Mach number on
@@ -357,18 +368,32 @@ impl ModeLogic {
                 self.valve = (self.valve + stroke).min(1.0)
             }
             Heading::ToRamjet => {}
-            Heading::ToTurbofan => {
-                if !self.turbofan_running {
-                    self.turbofan_running = true;
-                    events.push(ModeEvent::TurbofanRelit);
-                }
-                self.valve = (self.valve - stroke).max(0.0);
+            Heading::ToTurbofan if !self.turbofan_running => {
+                self.turbofan_running = true;
+                events.push(ModeEvent::TurbofanRelit);
             }
+            Heading::ToTurbofan if inputs.turbofan_ready || self.forced => {
+                self.valve = (self.valve - stroke).max(0.0)
+            }
+            Heading::ToTurbofan => {}
         }
-        let turbofan_done = self.heading == Heading::ToRamjet && (self.valve >= 1.0 || self.forced);
+        // Below transition.Mach, inside the hysteresis band, the automatic sequence keeps the
+        // turbofan on standby behind its closed duct (relit and spooled up): the reverse
+        // transition then finds it ready to take the air, and the ramjet holds the thrust
+        // meanwhile. Above transition.Mach, or at the fan-face limit, it is shut down.
+        let standby = self.heading == Heading::ToRamjet
+            && !self.forced
+            && self.ramjet_lit
+            && inputs.flight_mach < schedule.transition_mach
+            && !hot;
+        let turbofan_done =
+            self.heading == Heading::ToRamjet && (self.valve >= 1.0 || self.forced) && !standby;
         if self.turbofan_running && turbofan_done {
             self.turbofan_running = false;
             events.push(ModeEvent::TurbofanShutDown);
+        } else if !self.turbofan_running && standby && self.valve >= 1.0 {
+            self.turbofan_running = true;
+            events.push(ModeEvent::TurbofanRelit);
         }
         events
     }
@@ -393,6 +418,7 @@ mod tests {
                 flight_mach: mach,
                 tt2: 300.0,
                 valve_wait: false,
+                turbofan_ready: true,
             };
             events.extend(logic.update(dt, &inputs, schedule).iter());
         }
@@ -419,14 +445,17 @@ mod tests {
         let events = fly(&mut logic, &schedule, ModeCommand::Automatic, 2.6, 5.1);
         assert_eq!(events, vec![ModeEvent::TurbofanShutDown]);
         assert_eq!(logic.mode(), Mode::Ramjet);
-        // Inside the hysteresis band nothing happens; below it the reverse transition runs.
-        assert!(fly(&mut logic, &schedule, ModeCommand::Automatic, 2.45, 2.0).is_empty());
+        // Inside the hysteresis band the turbofan is relit on standby behind its closed duct;
+        // below it the reverse transition runs.
+        let events = fly(&mut logic, &schedule, ModeCommand::Automatic, 2.45, 2.0);
+        assert_eq!(events, vec![ModeEvent::TurbofanRelit]);
+        assert_eq!(logic.mode(), Mode::Ramjet);
+        assert!(!logic.transition_running());
         let events = fly(&mut logic, &schedule, ModeCommand::Automatic, 2.3, 6.0);
         assert_eq!(
             events,
             vec![
                 ModeEvent::ReverseTransitionStarted,
-                ModeEvent::TurbofanRelit,
                 ModeEvent::RamjetShutDown
             ]
         );
@@ -442,6 +471,7 @@ mod tests {
             flight_mach: 2.2,
             tt2: schedule.tt2_max + 1.0,
             valve_wait: false,
+            turbofan_ready: true,
         };
         let events: Vec<_> = logic.update(0.01, &inputs, &schedule).iter().collect();
         assert_eq!(events, vec![ModeEvent::TransitionStarted]);
@@ -493,6 +523,7 @@ mod tests {
                 flight_mach: mach,
                 tt2: 400.0,
                 valve_wait: false,
+                turbofan_ready: true,
             };
             logic.update(*dt, &inputs, &schedule);
             assert!((0.0..=1.0).contains(&logic.valve_position()));
@@ -514,6 +545,7 @@ mod tests {
             flight_mach: 2.5,
             tt2: 300.0,
             valve_wait: true,
+            turbofan_ready: true,
         };
         for _ in 0..100 {
             logic.update(0.01, &inputs, &schedule);

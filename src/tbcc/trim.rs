@@ -62,6 +62,8 @@ pub fn settled_sequence(
             tt2: flight.total_temperature,
             // A settled sequence runs no transition, so nothing holds the valve.
             valve_wait: false,
+            // Nor a relight: the turbofan that runs at the end was never shut down.
+            turbofan_ready: true,
         },
         schedule,
     );
