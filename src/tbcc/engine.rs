@@ -805,7 +805,10 @@ impl EngineState {
                 command: inputs.command,
                 flight_mach: flight.mach,
                 tt2: flight.total_temperature,
-                valve_wait: self.fuel.valve_wait(),
+                // Only a ramjet that burns in its duct holds thrust: while the valve has
+                // opened it too little for the combustor (the first strokes of a short
+                // communication step), the valve goes on.
+                valve_wait: self.fuel.valve_wait() && self.outputs.ramjet_fuel_flow > 0.0,
                 turbofan_ready: self.turbofan.ready(inputs.afterburner),
             },
             schedule,
