@@ -6,11 +6,18 @@
 //! that value in the 5 s after the transition ends. It prints, like the table of Wang et al.
 //! 2011, the deviation of every flight.
 //!
-//! The grid (`ci_grid`): transition.Mach 2.0, 2.5, 3.0, 3.5 x constant Mach, +0.05 and
-//! -0.05 Mach/s x throttle 0.6 and 0.8 with reheat, 50 kPa, 20 ms communication steps
-//! (about 3 s in release). The flights that meet the criteria are tested; the eight that do
-//! not yet (docs/tbcc.md, "Transition family") are an ignored test; run it with
-//! `cargo test --release --test tbcc_transition_family -- --ignored --nocapture`.
+//! The families, asserted where met and ignored with their figures where not
+//! (docs/tbcc.md, "Transition family"):
+//! - `ci_grid`: transition.Mach 2.0, 2.5, 3.0, 3.5 x constant Mach, forward at +0.05 and
+//!   reverse at -0.05 Mach/s x throttle 0.6 and 0.8 with reheat, 50 kPa, 20 ms steps;
+//! - `full_throttle_families`: at throttle 1, one setting at a time around forward and
+//!   reverse at 0.05 Mach/s, 50 kPa, reheat, 20 ms: constant Mach, 0.005 and 0.1 Mach/s,
+//!   30 and 70 kPa, dry, 1 and 50 ms communication steps, each transition Mach number;
+//! - `dense_family` (ignored, minutes): every combination at throttle 1 on transition.Mach
+//!   2.0-3.5 by 0.25.
+//!
+//! `cargo test --release --test tbcc_transition_family -- --include-ignored --nocapture`
+//! prints every flight's figures and the largest deviation per transition Mach number.
 
 use tbcc::installation::constant_dynamic_pressure_altitude;
 use tbcc::tbcc::mode::{Mode, ModeCommand, ModeEvent, ModeSchedule};
@@ -32,6 +39,18 @@ const HOLD_TIME: f64 = 40.0;
 const SUB_STEP: f64 = 0.02;
 /// Where the turbofan is trimmed before it climbs to a forward transition.
 const CLIMB_START_MACH: f64 = 1.2;
+/// Mach per second of that climb.
+const CLIMB_RATE: f64 = 0.1;
+/// How far a constant-Mach flight steps across its trigger (onto transition.Mach forward,
+/// below transition.Mach minus the hysteresis in reverse, where the sequence turns).
+const CONSTANT_MACH_STEP: f64 = 0.01;
+/// Time the engine settles at the start of a flight: in ramjet mode before a reverse
+/// transition (the turbofan relit on standby inside the hysteresis band), as a turbofan
+/// before a forward one, s.
+const SETTLE_TIME_REVERSE: f64 = 15.0;
+const SETTLE_TIME_FORWARD: f64 = 1.0;
+/// How long before the trigger an accelerating or decelerating flight starts, s.
+const LEAD_TIME: f64 = 1.0;
 
 fn plant() -> Plant {
     Plant::build(&PlantParameters {
@@ -49,12 +68,23 @@ fn schedule(transition_mach: f64) -> ModeSchedule {
     }
 }
 
+/// Which way a flight crosses its trigger.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Direction {
+    /// Turbofan to ramjet, at transition.Mach.
+    Forward,
+    /// Ramjet to turbofan, at transition.Mach minus the hysteresis.
+    Reverse,
+}
+
 /// One flight through a transition.
 #[derive(Clone, Copy, Debug)]
 struct Flight {
     transition_mach: f64,
-    /// Mach per second; positive for the forward transition, negative for the reverse, 0
-    /// for a forward transition at constant Mach (the flight steps onto transition.Mach).
+    direction: Direction,
+    /// Mach per second, toward the side the transition leads to (accelerating forward,
+    /// decelerating in reverse); 0: the flight steps [`CONSTANT_MACH_STEP`] across the
+    /// trigger and holds its Mach number.
     rate: f64,
     /// Dynamic pressure of the path, Pa.
     dynamic_pressure: f64,
@@ -62,6 +92,38 @@ struct Flight {
     afterburner: f64,
     /// Communication step, s.
     dt: f64,
+}
+
+impl Flight {
+    /// The flight with one setting changed, for the families around a baseline.
+    fn with(self, change: impl FnOnce(&mut Flight)) -> Flight {
+        let mut flight = self;
+        change(&mut flight);
+        flight
+    }
+
+    fn reverse(&self) -> bool {
+        self.direction == Direction::Reverse
+    }
+
+    /// Mach per second along the path (negative decelerating).
+    fn mach_rate(&self) -> f64 {
+        if self.reverse() {
+            -self.rate
+        } else {
+            self.rate
+        }
+    }
+
+    /// The Mach number at which the transition is due.
+    fn trigger(&self) -> f64 {
+        let schedule = schedule(self.transition_mach);
+        if self.reverse() {
+            self.transition_mach - schedule.hysteresis
+        } else {
+            self.transition_mach
+        }
+    }
 }
 
 /// What one flight gave.
@@ -111,7 +173,7 @@ impl ModeEvents {
 
 fn fly(plant: &Plant, flight: &Flight) -> Outcome {
     let schedule = schedule(flight.transition_mach);
-    let reverse = flight.rate < 0.0;
+    let reverse = flight.reverse();
     let inputs = |mach: f64| EngineInputs {
         mach,
         altitude: constant_dynamic_pressure_altitude(mach, flight.dynamic_pressure).expect("path"),
@@ -120,17 +182,15 @@ fn fly(plant: &Plant, flight: &Flight) -> Outcome {
         afterburner: flight.afterburner,
         command: ModeCommand::Automatic,
     };
-    let trigger = if reverse {
-        flight.transition_mach - schedule.hysteresis
-    } else {
-        flight.transition_mach
-    };
-    // Start a little before the trigger, in the steady mode of that side.
-    let lead = (flight.rate.abs() * 1.0).max(0.01);
-    let mut mach = if reverse {
-        trigger + lead
-    } else {
-        trigger - lead
+    let trigger = flight.trigger();
+    // Start [`LEAD_TIME`] before the trigger (a constant-Mach flight one step across it), in
+    // the steady mode of that side; the setup flies at the default sub-step.
+    let lead = flight.rate * LEAD_TIME;
+    let (mut mach, constant_mach) = match (reverse, flight.rate == 0.0) {
+        (true, true) => (trigger, trigger - CONSTANT_MACH_STEP),
+        (true, false) => (trigger + lead, trigger),
+        (false, true) => (trigger - CONSTANT_MACH_STEP, trigger),
+        (false, false) => (trigger - lead, trigger),
     };
     let mut engine = EngineState::new(plant);
     let start_inputs = inputs(mach);
@@ -146,29 +206,23 @@ fn fly(plant: &Plant, flight: &Flight) -> Outcome {
                 &schedule,
             )
             .expect("trim");
-        for _ in 0..(15.0 / flight.dt) as usize {
-            communicate(&mut engine, plant, &start_inputs, &schedule, flight.dt).expect("settle");
+        for _ in 0..(SETTLE_TIME_REVERSE / SUB_STEP) as usize {
+            communicate(&mut engine, plant, &start_inputs, &schedule, SUB_STEP).expect("settle");
         }
     } else {
         // The turbofan is trimmed low on the path (a trim near transition.Mach does not
-        // converge from the design point today) and climbs to the start at 0.1 Mach/s.
+        // converge from the design point today) and climbs to the start.
         let mut climb_mach = CLIMB_START_MACH;
         engine
             .trim(plant, &inputs(climb_mach), &schedule)
             .expect("trim");
         while climb_mach < mach {
-            climb_mach = (climb_mach + 0.1 * flight.dt).min(mach);
-            communicate(
-                &mut engine,
-                plant,
-                &inputs(climb_mach),
-                &schedule,
-                flight.dt,
-            )
-            .expect("climb");
+            climb_mach = (climb_mach + CLIMB_RATE * SUB_STEP).min(mach);
+            communicate(&mut engine, plant, &inputs(climb_mach), &schedule, SUB_STEP)
+                .expect("climb");
         }
-        for _ in 0..(1.0 / flight.dt) as usize {
-            communicate(&mut engine, plant, &start_inputs, &schedule, flight.dt).expect("settle");
+        for _ in 0..(SETTLE_TIME_FORWARD / SUB_STEP) as usize {
+            communicate(&mut engine, plant, &start_inputs, &schedule, SUB_STEP).expect("settle");
         }
     }
     let settled_mode = engine.outputs().mode;
@@ -193,9 +247,9 @@ fn fly(plant: &Plant, flight: &Flight) -> Outcome {
     let mut after_drop: f64 = 0.0;
     while time < HOLD_TIME || end.is_some() {
         if flight.rate != 0.0 {
-            mach += flight.rate * flight.dt;
+            mach += flight.mach_rate() * flight.dt;
         } else {
-            mach = trigger;
+            mach = constant_mach;
         }
         let events = communicate(&mut engine, plant, &inputs(mach), &schedule, flight.dt)
             .unwrap_or_else(|e| panic!("{flight:?} at Mach {mach}: {e}"));
@@ -233,18 +287,41 @@ fn fly(plant: &Plant, flight: &Flight) -> Outcome {
     }
 }
 
-fn run(flights: &[Flight]) {
+/// Whether the flight met the criteria.
+fn met(flight: &Flight, outcome: &Outcome) -> bool {
+    (outcome.start_mach - flight.trigger()).abs() <= START_TOLERANCE
+        && outcome.deviation <= THRUST_BAND
+        && outcome.after_drop <= THRUST_BAND
+}
+
+/// Flies `flights`, prints each one's figures and, like the table of Wang et al. 2011, the
+/// largest deviation (during or after) per transition Mach number and direction; returns
+/// the flights that did not meet the criteria.
+fn fly_all(flights: &[Flight]) -> Vec<(Flight, Outcome)> {
     let plant = plant();
     let mut failures = Vec::new();
+    let mut worst: Vec<(f64, bool, f64)> = Vec::new();
     println!(
-        "{:>5} {:>7} {:>5} {:>5} {:>4} {:>6} | {:>6} {:>9} {:>7} {:>7} {:>6}",
-        "M_tr", "rate", "q_kPa", "thr", "ab", "dt_ms", "M_0", "F_0_kN", "dev_%", "drop_%", "t_s"
+        "{:>5} {:>3} {:>6} {:>5} {:>5} {:>4} {:>6} | {:>6} {:>9} {:>7} {:>7} {:>6}",
+        "M_tr",
+        "dir",
+        "rate",
+        "q_kPa",
+        "thr",
+        "ab",
+        "dt_ms",
+        "M_0",
+        "F_0_kN",
+        "dev_%",
+        "drop_%",
+        "t_s"
     );
     for flight in flights {
         let o = fly(&plant, flight);
         println!(
-            "{:>5.2} {:>7.3} {:>5.0} {:>5.2} {:>4.1} {:>6.0} | {:>6.3} {:>9.2} {:>7.2} {:>7.2} {:>6}",
+            "{:>5.2} {:>3} {:>6.3} {:>5.0} {:>5.2} {:>4.1} {:>6.0} | {:>6.3} {:>9.2} {:>7.2} {:>7.2} {:>6}",
             flight.transition_mach,
+            if flight.reverse() { "rev" } else { "fwd" },
             flight.rate,
             flight.dynamic_pressure / 1e3,
             flight.throttle,
@@ -256,19 +333,42 @@ fn run(flights: &[Flight]) {
             100.0 * o.after_drop,
             o.duration.map_or("held".into(), |t| format!("{t:.1}"))
         );
-        let trigger = if flight.rate < 0.0 {
-            flight.transition_mach - schedule(flight.transition_mach).hysteresis
-        } else {
-            flight.transition_mach
-        };
-        if (o.start_mach - trigger).abs() > START_TOLERANCE
-            || o.deviation > THRUST_BAND
-            || o.after_drop > THRUST_BAND
-        {
+        let key = (flight.transition_mach, flight.reverse());
+        let largest = o.deviation.max(o.after_drop);
+        match worst.iter_mut().find(|(m, r, _)| (*m, *r) == key) {
+            Some(entry) => entry.2 = entry.2.max(largest),
+            None => worst.push((key.0, key.1, largest)),
+        }
+        if !met(flight, &o) {
             failures.push((*flight, o));
         }
     }
+    println!("largest deviation, during or after, %:");
+    for (transition_mach, reverse, largest) in worst {
+        let direction = if reverse { "reverse" } else { "forward" };
+        println!("{transition_mach:>5.2} {direction}: {:.2}", 100.0 * largest);
+    }
+    failures
+}
+
+/// Flies `flights` and asserts that every one meets the criteria.
+fn run(flights: &[Flight]) {
+    let failures = fly_all(flights);
     assert!(failures.is_empty(), "criteria not met: {failures:#?}");
+}
+
+/// The flights the sweeps are built around: 50 kPa, 0.05 Mach/s, reheat, 20 ms
+/// communication steps.
+fn baseline(transition_mach: f64, direction: Direction, throttle: f64) -> Flight {
+    Flight {
+        transition_mach,
+        direction,
+        rate: 0.05,
+        dynamic_pressure: 50e3,
+        throttle,
+        afterburner: 1.0,
+        dt: 0.02,
+    }
 }
 
 /// The families at the CI grid's density: each transition Mach number at constant Mach and on
@@ -277,36 +377,96 @@ fn run(flights: &[Flight]) {
 fn ci_grid() -> Vec<Flight> {
     let mut flights = Vec::new();
     for transition_mach in [2.0, 2.5, 3.0, 3.5] {
-        for rate in [0.0, 0.05, -0.05] {
+        for (direction, rate) in [
+            (Direction::Forward, 0.0),
+            (Direction::Forward, 0.05),
+            (Direction::Reverse, 0.05),
+        ] {
             for throttle in [0.6, 0.8] {
-                flights.push(Flight {
-                    transition_mach,
-                    rate,
-                    dynamic_pressure: 50e3,
-                    throttle,
-                    afterburner: 1.0,
-                    dt: 0.02,
-                });
+                flights
+                    .push(baseline(transition_mach, direction, throttle).with(|f| f.rate = rate));
             }
         }
     }
     flights
 }
 
-/// The flights of the CI grid that do not meet the criteria yet, as (transition.Mach, Mach
-/// per second, throttle): see [`transitions_not_yet_met`] for their figures.
-const NOT_MET: [(f64, f64, f64); 7] = [
-    (2.0, 0.05, 0.6),
-    (2.0, -0.05, 0.6),
-    (2.0, -0.05, 0.8),
-    (2.5, -0.05, 0.6),
-    (2.5, -0.05, 0.8),
-    (3.0, 0.05, 0.6),
-    (3.0, -0.05, 0.6),
+/// The full-throttle families, one setting at a time around [`baseline`] at throttle 1:
+/// constant Mach and 0.005 / 0.1 Mach/s; 30 and 70 kPa; dry; 1 and 50 ms communication
+/// steps; for each transition Mach number 2.0, 2.5, 3.0, 3.5, forward and reverse.
+fn full_throttle_families() -> Vec<Flight> {
+    let mut flights = Vec::new();
+    for transition_mach in [2.0, 2.5, 3.0, 3.5] {
+        for direction in [Direction::Forward, Direction::Reverse] {
+            let base = baseline(transition_mach, direction, 1.0);
+            flights.push(base);
+            flights.extend([0.0, 0.005, 0.1].map(|rate| base.with(|f| f.rate = rate)));
+            flights.extend([30e3, 70e3].map(|q| base.with(|f| f.dynamic_pressure = q)));
+            flights.push(base.with(|f| f.afterburner = 0.0));
+            flights.extend([0.001, 0.05].map(|dt| base.with(|f| f.dt = dt)));
+        }
+    }
+    flights
+}
+
+/// The dense family (ignored): every combination of transition.Mach 2.0-3.5 in steps of
+/// 0.25, forward and reverse, constant Mach and 0.005 / 0.05 / 0.1 Mach/s, 30 / 50 / 70 kPa,
+/// dry and with reheat, at throttle 1 and 20 ms communication steps.
+fn dense_family() -> Vec<Flight> {
+    let mut flights = Vec::new();
+    for step in 0..7 {
+        let transition_mach = 2.0 + 0.25 * step as f64;
+        for direction in [Direction::Forward, Direction::Reverse] {
+            for rate in [0.0, 0.005, 0.05, 0.1] {
+                for dynamic_pressure in [30e3, 50e3, 70e3] {
+                    for afterburner in [0.0, 1.0] {
+                        flights.push(baseline(transition_mach, direction, 1.0).with(|f| {
+                            f.rate = rate;
+                            f.dynamic_pressure = dynamic_pressure;
+                            f.afterburner = afterburner;
+                        }));
+                    }
+                }
+            }
+        }
+    }
+    flights
+}
+
+/// The flights of the CI grid that do not meet the criteria yet, as (transition.Mach,
+/// direction, throttle; all at 0.05 Mach/s): see [`transitions_not_yet_met`] for their figures.
+const CI_NOT_MET: [(f64, Direction, f64); 7] = [
+    (2.0, Direction::Forward, 0.6),
+    (2.0, Direction::Reverse, 0.6),
+    (2.0, Direction::Reverse, 0.8),
+    (2.5, Direction::Reverse, 0.6),
+    (2.5, Direction::Reverse, 0.8),
+    (3.0, Direction::Forward, 0.6),
+    (3.0, Direction::Reverse, 0.6),
 ];
 
-fn not_met(flight: &Flight) -> bool {
-    NOT_MET.contains(&(flight.transition_mach, flight.rate, flight.throttle))
+fn ci_not_met(flight: &Flight) -> bool {
+    flight.rate == 0.05
+        && CI_NOT_MET.contains(&(flight.transition_mach, flight.direction, flight.throttle))
+}
+
+/// Why a flight of [`full_throttle_families`] does not meet the criteria yet (`None`: it
+/// does); the figures are in [`full_throttle_not_yet_met`].
+fn full_throttle_cause(flight: &Flight) -> Option<&'static str> {
+    let transition_mach = flight.transition_mach;
+    if flight.afterburner == 0.0 {
+        Some("dry: the throttle's two meanings (issue 14 item 4)")
+    } else if transition_mach == 2.0 && flight.reverse() {
+        Some("reverse at 2.0: the turbofan outruns the choking-limited ramjet; blow-out at 1.8")
+    } else if transition_mach == 2.5 && flight.rate >= 0.05 {
+        Some("the full-throttle envelope along the path moves by more than 5 %")
+    } else if flight.rate >= 0.1 && transition_mach >= 3.0 {
+        Some("0.1 Mach/s: light-off delay and spool-up against the path")
+    } else if flight.dt < 0.01 && !flight.reverse() && transition_mach >= 3.0 {
+        Some("1 ms steps: the valve's first strokes give the ramjet too little air")
+    } else {
+        None
+    }
 }
 
 /// The 17 flights of the CI grid that meet the criteria today (worst: deviation 4.6 %,
@@ -314,27 +474,126 @@ fn not_met(flight: &Flight) -> bool {
 /// 2.5, +0.05 Mach/s, throttle 0.8).
 #[test]
 fn transitions_hold_installed_thrust_where_met() {
-    let flights: Vec<Flight> = ci_grid().into_iter().filter(|f| !not_met(f)).collect();
+    let flights: Vec<Flight> = ci_grid().into_iter().filter(|f| !ci_not_met(f)).collect();
     assert_eq!(flights.len(), 17);
     run(&flights);
 }
 
-/// The flights of [`NOT_MET`] (20 ms sub-steps, see the printed table):
-/// - reverse at transition.Mach 2.0 (starts at 1.9): the valve's 5 s stroke at 0.05 Mach/s
-///   takes the flight below the ramjet's ignition Mach 1.8 with the valve at 0.6, and the
-///   blow-out leaves the turbofan, its lever drawn down while the lean ramjet gave too much
-///   thrust, with negative installed thrust until it spools up: deviation 106 % (throttle
-///   0.6 and 0.8), after-drop 4.9 % / 0 %;
-/// - forward at 2.0, +0.05 Mach/s, throttle 0.6: deviation 5.1 % (the ramjet already at its
-///   lean limit as the ramjet duct opens; at constant Mach the same flight holds 4.4 %);
-/// - reverse at 2.5: deviation 15 % / 9 %, after-drop 25 % / 21 %; reverse at 3.0,
-///   throttle 0.6: after-drop 13 % (the ramjet's throttle schedule and the turbofan's give
-///   different thrust at one throttle: issue 14 item 4, not done);
-/// - forward at 3.0 and +0.05 Mach/s, throttle 0.6: after-drop 6.2 % (the same).
-///
-/// Figures on main after the inlet's spillage/bypass rule was merged.
+/// The 38 full-throttle flights of [`full_throttle_families`] that meet the criteria
+/// (docs/tbcc.md, "Transition family"): forward at 2.0 (reheat) in every family but dry;
+/// forward and reverse at 2.5 at constant Mach and 0.005 Mach/s; at 3.0 and 3.5 every family
+/// with reheat at up to 0.05 Mach/s, 30-70 kPa, 1-50 ms steps (but forward at 1 ms). Worst:
+/// deviation 4.85 % (forward at 3.0, 30 kPa), after-drop 4.58 % (reverse at 2.5,
+/// 0.005 Mach/s).
+#[test]
+fn full_throttle_families_where_met() {
+    let flights: Vec<Flight> = full_throttle_families()
+        .into_iter()
+        .filter(|f| full_throttle_cause(f).is_none())
+        .collect();
+    assert_eq!(flights.len(), 38);
+    run(&flights);
+}
+
+/// The flights of [`CI_NOT_MET`] (20 ms steps; deviation / after-drop %):
+/// - reverse at transition.Mach 2.0 (starts at 1.9): the ramjet there is held by thermal
+///   choking to 44 kN while the turbofan on standby gives about 70 kN at full lever: the
+///   thrust rises as its duct opens while the lever comes down, and the valve's 5 s stroke
+///   at 0.05 Mach/s takes the flight below the ramjet's ignition Mach 1.8 with the valve at
+///   0.56: the blow-out dumps the ramjet duct's air: 106.5 / 5.5 (throttle 0.6), 105.6 / 0;
+/// - forward at 2.0, throttle 0.6: 5.10 / 0.65 (the ramjet already at its lean limit as its
+///   duct opens; at constant Mach the same flight holds 4.4 %);
+/// - reverse at 2.5: 15.1 / 24.7 and 9.2 / 21.3; reverse at 3.0, throttle 0.6: 2.8 / 13.4;
+///   forward at 3.0, throttle 0.6: 2.2 / 6.2: the ramjet's throttle schedule and the
+///   turbofan's give different thrust at one throttle (issue 14 item 4, the throttle
+///   engineer's), and at 2.5 the path's thrust lapse (below).
 #[test]
 #[ignore = "criteria not met yet on these flights: see the table it prints"]
 fn transitions_not_yet_met() {
-    run(&ci_grid().into_iter().filter(not_met).collect::<Vec<_>>());
+    run(&ci_grid().into_iter().filter(ci_not_met).collect::<Vec<_>>());
+}
+
+/// The 34 full-throttle flights that do not meet the criteria yet, by cause (20 ms steps
+/// unless said; deviation / after-drop %):
+/// - dry (8 flights): forward 36.6 / 0 at 2.0 to 170 / 0 at 3.5, reverse 100-118 / 65-83:
+///   the ramjet at throttle 1 is rich (80 kN at Mach 2.9) and the dry turbofan gives
+///   9-34 kN; the throttle's two meanings (issue 14 item 4);
+/// - reverse at 2.0 (8 flights with reheat): 100-111 / 0 at 0.05 Mach/s (30-70 kPa, 1-50 ms),
+///   278.7 / 0 at 0.1 Mach/s (blow-out as for the CI grid); 25.0 / 7.7 at constant Mach and
+///   23.7 / 10.5 at 0.005 Mach/s (no blow-out: the turbofan's thrust rises above the
+///   choking-limited ramjet's 44 kN before its lever comes down);
+/// - transition.Mach 2.5 at 0.05 and 0.1 Mach/s (12 flights): forward 5.96 / 7.23 (50 kPa),
+///   5.96 / 7.64 (30), 5.96 / 7.23 (70), 6.15 / 7.29 (1 ms), 5.97 / 7.16 (50 ms), 11.4 / 15.1
+///   (0.1 Mach/s); reverse 8.8 / 19.2, 8.7 / 19.0, 8.9 / 22.3, 8.9 / 19.2, 8.9 / 19.3,
+///   96.8 / 40.2. At full throttle with reheat nothing is left to add: the best engine's
+///   steady thrust along the 50 kPa path ([`full_throttle_envelope`]) falls from 83.4 kN
+///   (turbofan, Mach 2.5) to 77.4 kN (ramjet, 3.1) forward, 7.2 % (the after-drop there),
+///   and from 86.2 kN (ramjet, 2.4) to 70 kN (turbofan, 1.9) in reverse, 19 %;
+/// - 0.1 Mach/s at 3.0 and 3.5 (4 flights): forward 8.1 / 0 and 7.1 / 0 (the turbofan's
+///   thrust lapse, 3 % per 0.1 Mach, through the 0.5 s ignition delay while the valve waits
+///   for a ramjet with 0.4 % of the air), reverse 37.0 / 35.9 and 10.4 / 1.0 (the flight
+///   crosses the hysteresis band in 1 s, the turbofan's 5 s spool-up from standby is not done
+///   at the trigger, and the ramjet alone loses thrust with Mach);
+/// - forward at 1 ms steps at 3.0 and 3.5 (2 flights): 5.76 / 0 and 5.29 / 0 (4.60 and 3.35
+///   at 50 ms).
+#[test]
+#[ignore = "criteria not met yet on these flights: see the table it prints"]
+fn full_throttle_not_yet_met() {
+    let flights: Vec<Flight> = full_throttle_families()
+        .into_iter()
+        .filter(|f| full_throttle_cause(f).is_some())
+        .collect();
+    assert_eq!(flights.len(), 34);
+    run(&flights);
+}
+
+/// The dense family ([`dense_family`], 336 flights), printed with the largest deviation per
+/// transition Mach number and direction (docs/tbcc.md's table); it fails where the coarse
+/// families do. About 3 min in release.
+#[test]
+#[ignore = "dense sweep for docs/tbcc.md: several minutes"]
+fn dense_transition_family() {
+    let failures = fly_all(&dense_family());
+    println!(
+        "{} of {} flights not met",
+        failures.len(),
+        dense_family().len()
+    );
+    assert!(failures.is_empty(), "criteria not met: {failures:#?}");
+}
+
+/// The steady installed thrust of each engine alone at throttle 1 along the 50 kPa path,
+/// with and without reheat (kN; '-' where the forced mode cannot be trimmed): at full
+/// throttle nothing is left to add, so on a climb or descent a flight's thrust follows
+/// this envelope whatever the sequence does.
+#[test]
+#[ignore = "figures for docs/tbcc.md"]
+fn full_throttle_envelope() {
+    let plant = plant();
+    let schedule = schedule(2.5);
+    println!("Mach  turbofan_reheat  ramjet  turbofan_dry");
+    for step in 0..=18 {
+        let mach = 1.8 + 0.1 * step as f64;
+        let thrust = |command, afterburner| {
+            let inputs = EngineInputs {
+                mach,
+                altitude: constant_dynamic_pressure_altitude(mach, 50e3).expect("path"),
+                delta_isa: 0.0,
+                throttle: 1.0,
+                afterburner,
+                command,
+            };
+            let mut engine = EngineState::new(&plant);
+            match engine.trim(&plant, &inputs, &schedule) {
+                Ok(_) => format!("{:>8.2}", engine.outputs().installed_thrust / 1e3),
+                Err(_) => format!("{:>8}", "-"),
+            }
+        };
+        println!(
+            "{mach:.2} {} {} {}",
+            thrust(ModeCommand::TurbofanOnly, 1.0),
+            thrust(ModeCommand::RamjetOnly, 1.0),
+            thrust(ModeCommand::TurbofanOnly, 0.0)
+        );
+    }
 }
