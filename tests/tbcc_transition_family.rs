@@ -469,6 +469,14 @@ fn full_throttle_cause(flight: &Flight) -> Option<&'static str> {
     }
 }
 
+/// The flights of [`full_throttle_families`] that meet the criteria (`met`) or do not.
+fn full_throttle_flights(met: bool) -> Vec<Flight> {
+    full_throttle_families()
+        .into_iter()
+        .filter(|f| full_throttle_cause(f).is_none() == met)
+        .collect()
+}
+
 /// The 17 flights of the CI grid that meet the criteria today (worst: deviation 4.6 %,
 /// forward at transition.Mach 3.0, +0.05 Mach/s, throttle 0.8; after-drop 3.5 %, forward at
 /// 2.5, +0.05 Mach/s, throttle 0.8).
@@ -487,10 +495,7 @@ fn transitions_hold_installed_thrust_where_met() {
 /// 0.005 Mach/s).
 #[test]
 fn full_throttle_families_where_met() {
-    let flights: Vec<Flight> = full_throttle_families()
-        .into_iter()
-        .filter(|f| full_throttle_cause(f).is_none())
-        .collect();
+    let flights = full_throttle_flights(true);
     assert_eq!(flights.len(), 38);
     run(&flights);
 }
@@ -534,15 +539,12 @@ fn transitions_not_yet_met() {
 ///   for a ramjet with 0.4 % of the air), reverse 37.0 / 35.9 and 10.4 / 1.0 (the flight
 ///   crosses the hysteresis band in 1 s, the turbofan's 5 s spool-up from standby is not done
 ///   at the trigger, and the ramjet alone loses thrust with Mach);
-/// - forward at 1 ms steps at 3.0 and 3.5 (2 flights): 5.76 / 0 and 5.29 / 0 (4.60 and 3.35
-///   at 50 ms).
+/// - forward at 1 ms steps at 3.0 and 3.5 (2 flights): 5.76 / 0 and 5.29 / 0 (4.60 and 3.58
+///   at 20 ms).
 #[test]
 #[ignore = "criteria not met yet on these flights: see the table it prints"]
 fn full_throttle_not_yet_met() {
-    let flights: Vec<Flight> = full_throttle_families()
-        .into_iter()
-        .filter(|f| full_throttle_cause(f).is_some())
-        .collect();
+    let flights = full_throttle_flights(false);
     assert_eq!(flights.len(), 34);
     run(&flights);
 }

@@ -463,6 +463,68 @@ mod tests {
     }
 
     #[test]
+    fn the_reverse_valve_waits_for_the_relit_turbofan_to_spool_up() {
+        let schedule = ModeSchedule::default();
+        let mut logic = ModeLogic::turbofan_start();
+        fly(&mut logic, &schedule, ModeCommand::Automatic, 2.6, 7.0);
+        assert_eq!(logic.mode(), Mode::Ramjet);
+        assert!(!logic.turbofan_running());
+        let mut inputs = ModeInputs {
+            command: ModeCommand::Automatic,
+            flight_mach: 2.3,
+            tt2: 300.0,
+            valve_wait: false,
+            turbofan_ready: false,
+        };
+        let mut events = Vec::new();
+        for _ in 0..100 {
+            events.extend(logic.update(0.01, &inputs, &schedule).iter());
+        }
+        assert_eq!(
+            events,
+            vec![
+                ModeEvent::ReverseTransitionStarted,
+                ModeEvent::TurbofanRelit
+            ]
+        );
+        assert_eq!(
+            logic.valve_position(),
+            1.0,
+            "the valve waits for the spool-up"
+        );
+        assert!(
+            logic.ramjet_fuelled(),
+            "the ramjet holds the thrust meanwhile"
+        );
+        inputs.turbofan_ready = true;
+        logic.update(0.01, &inputs, &schedule);
+        assert!(logic.valve_position() < 1.0);
+    }
+
+    #[test]
+    fn the_turbofan_is_on_standby_only_inside_the_hysteresis_band() {
+        let schedule = ModeSchedule::default();
+        let mut logic = ModeLogic::turbofan_start();
+        fly(&mut logic, &schedule, ModeCommand::Automatic, 2.6, 7.0);
+        let events = fly(&mut logic, &schedule, ModeCommand::Automatic, 2.45, 0.1);
+        assert_eq!(events, vec![ModeEvent::TurbofanRelit]);
+        assert_eq!(logic.mode(), Mode::Ramjet);
+        assert_eq!(logic.valve_position(), 1.0);
+        let events = fly(&mut logic, &schedule, ModeCommand::Automatic, 2.55, 0.1);
+        assert_eq!(events, vec![ModeEvent::TurbofanShutDown]);
+        // A hot fan face keeps it shut down inside the band.
+        let inputs = ModeInputs {
+            command: ModeCommand::Automatic,
+            flight_mach: 2.45,
+            tt2: schedule.tt2_max,
+            valve_wait: false,
+            turbofan_ready: true,
+        };
+        assert!(logic.update(0.01, &inputs, &schedule).is_empty());
+        assert!(!logic.turbofan_running());
+    }
+
+    #[test]
     fn a_hot_fan_face_starts_the_transition_early() {
         let schedule = ModeSchedule::default();
         let mut logic = ModeLogic::turbofan_start();
