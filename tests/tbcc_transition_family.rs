@@ -49,6 +49,10 @@ const CONSTANT_MACH_STEP: f64 = 0.01;
 /// before a forward one, s.
 const SETTLE_TIME_REVERSE: f64 = 15.0;
 const SETTLE_TIME_FORWARD: f64 = 1.0;
+/// The flights end where they leave this Mach range (the supersonic part of the envelope
+/// the families span; a decelerating flight whose valve holds would otherwise fly on toward
+/// Mach 1 within [`HOLD_TIME`]).
+const PATH_MACH_RANGE: std::ops::RangeInclusive<f64> = 1.2..=4.0;
 /// How long before the trigger an accelerating or decelerating flight starts, s.
 const LEAD_TIME: f64 = 1.0;
 
@@ -250,6 +254,9 @@ fn fly(plant: &Plant, flight: &Flight) -> Outcome {
             mach += flight.mach_rate() * flight.dt;
         } else {
             mach = constant_mach;
+        }
+        if !PATH_MACH_RANGE.contains(&mach) {
+            break;
         }
         let events = communicate(&mut engine, plant, &inputs(mach), &schedule, flight.dt)
             .unwrap_or_else(|e| panic!("{flight:?} at Mach {mach}: {e}"));
