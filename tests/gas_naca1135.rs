@@ -253,3 +253,26 @@ fn rayleigh_and_fanno_match_anderson_tables() {
         assert!(relative(back, mach) < 1e-10);
     }
 }
+
+/// A Mach number below 1 by round-off only (flight at Mach 1 carried through the station
+/// relations: 1 - 2e-16 was met decelerating through Mach 1) is the sonic limit of every
+/// supersonic relation; a real subsonic value is still refused.
+#[test]
+fn supersonic_relations_take_sonic_round_off_as_mach_1() {
+    let below = 1.0 - 2.0 * f64::EPSILON;
+    let at_one = perfect::normal_shock(GAMMA, 1.0).unwrap();
+    let near = perfect::normal_shock(GAMMA, below).unwrap();
+    assert_eq!(near.total_pressure_ratio, at_one.total_pressure_ratio);
+    assert_eq!(
+        perfect::max_deflection(GAMMA, below).unwrap(),
+        perfect::max_deflection(GAMMA, 1.0).unwrap()
+    );
+    assert_eq!(perfect::prandtl_meyer_angle(GAMMA, below).unwrap(), 0.0);
+    assert!(perfect::deflection_angle(GAMMA, below, std::f64::consts::FRAC_PI_2).is_ok());
+    for refused in [0.999, 1.0 - 1e-9] {
+        assert!(matches!(
+            perfect::normal_shock(GAMMA, refused),
+            Err(GasError::OutOfRange(_))
+        ));
+    }
+}

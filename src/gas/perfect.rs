@@ -35,6 +35,17 @@ fn check_mach(mach: f64, min: f64) -> GasResult<f64> {
     Ok(RangeError::check("Mach number", mach, min, MAX_MACH)?)
 }
 
+/// How far below 1 a Mach number may be and still be taken as sonic (round-off of the
+/// station relations, which carry a few ulps).
+pub(crate) const SONIC_ROUND_OFF: f64 = 1e-12;
+
+/// A supersonic Mach number (>= 1), with a value below 1 by round-off only taken as 1: flight
+/// at Mach 1 carried through the station relations must reach the sonic limit, not an error.
+fn check_supersonic(mach: f64) -> GasResult<f64> {
+    let sonic = mach < 1.0 && mach > 1.0 - SONIC_ROUND_OFF;
+    check_mach(if sonic { 1.0 } else { mach }, 1.0)
+}
+
 /// Static-to-total temperature ratio T/Tt at Mach `mach`.
 pub fn temperature_ratio(gamma: f64, mach: f64) -> GasResult<f64> {
     check_gamma(gamma)?;
@@ -78,7 +89,7 @@ pub struct NormalShockRatios {
 /// Normal shock at upstream Mach `mach` (>= 1).
 pub fn normal_shock(gamma: f64, mach: f64) -> GasResult<NormalShockRatios> {
     check_gamma(gamma)?;
-    check_mach(mach, 1.0)?;
+    let mach = check_supersonic(mach)?;
     let m2 = mach * mach;
     let g = gamma;
     let pressure_ratio = 1.0 + 2.0 * g / (g + 1.0) * (m2 - 1.0);
@@ -99,7 +110,7 @@ pub fn normal_shock(gamma: f64, mach: f64) -> GasResult<NormalShockRatios> {
 /// (between the Mach angle and pi/2) at upstream Mach `mach`.
 pub fn deflection_angle(gamma: f64, mach: f64, wave_angle: f64) -> GasResult<f64> {
     check_gamma(gamma)?;
-    check_mach(mach, 1.0)?;
+    let mach = check_supersonic(mach)?;
     RangeError::check(
         "shock wave angle, rad",
         wave_angle,
@@ -117,7 +128,7 @@ pub fn deflection_angle(gamma: f64, mach: f64, wave_angle: f64) -> GasResult<f64
 /// at which it occurs: `(theta_max, beta_at_theta_max)`.
 pub fn max_deflection(gamma: f64, mach: f64) -> GasResult<(f64, f64)> {
     check_gamma(gamma)?;
-    check_mach(mach, 1.0)?;
+    let mach = check_supersonic(mach)?;
     let (g, m2) = (gamma, mach * mach);
     let root = ((g + 1.0) * ((g + 1.0) * m2 * m2 + 8.0 * (g - 1.0) * m2 + 16.0)).sqrt();
     let sin2 = ((g + 1.0) * m2 - 4.0 + root) / (4.0 * g * m2);
@@ -162,7 +173,7 @@ pub fn oblique_shock_wave_angle(gamma: f64, mach: f64, deflection: f64) -> GasRe
 /// Prandtl-Meyer angle nu(M), rad, for `mach` >= 1.
 pub fn prandtl_meyer_angle(gamma: f64, mach: f64) -> GasResult<f64> {
     check_gamma(gamma)?;
-    check_mach(mach, 1.0)?;
+    let mach = check_supersonic(mach)?;
     let k = ((gamma + 1.0) / (gamma - 1.0)).sqrt();
     let root = (mach * mach - 1.0).sqrt();
     Ok(k * (root / k).atan() - root.atan())

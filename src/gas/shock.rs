@@ -21,7 +21,7 @@
 //! the rising branch between the Mach angle and the angle of maximum deflection.
 
 use super::error::{GasError, GasResult};
-use super::perfect;
+use super::perfect::{self, SONIC_ROUND_OFF};
 use super::solve::{illinois, newton_with_exit, try_newton_increasing};
 use super::station::{FlowStation, StaticState};
 use super::thermo::Gas;
@@ -62,10 +62,6 @@ struct NormalJump {
     density: f64,
     normal_velocity: f64,
 }
-
-/// How far below 1 a Mach number may be and still be taken as sonic (round-off of the
-/// station relations, which carry a few ulps).
-const SONIC_ROUND_OFF: f64 = 1e-12;
 
 /// Normal shock of a stream of total state `upstream` at Mach `mach` (>= 1).
 pub fn normal_shock(upstream: &FlowStation, mach: f64) -> GasResult<ShockSolution> {
