@@ -3,9 +3,11 @@
 //! bypass, as a coefficient on q0 A_c) change by bounded amounts between Mach numbers 0.001
 //! apart from Mach 0.3 to 4.5 on the 50 kPa path, through Mach 1 (subsonic spillage to
 //! supersonic capture) and the start of the ramp schedule. Demands from 30 % to 110 % of the
-//! critical supply at Mach 1, with the default bypass capacity and the plant's (0.35). The
-//! only jump allowed is the unstart of the mixed-compression inlet (subcritical above the
-//! schedule start, where the bypass cannot take the excess), reported separately.
+//! critical supply at Mach 1, with the default bypass capacity and the plant's (0.5). The
+//! unstart of the mixed-compression inlet (the terminal shock reaching the lip above the
+//! schedule start) and the restart are held to the same bounds: the terminal shock moves
+//! between the throat and the lip over the stability-bypass band, so neither is a jump.
+//! The number of unstart changes is printed.
 
 use tbcc::flight::FlightState;
 use tbcc::inlet::drag::installation_drag;
@@ -57,7 +59,7 @@ fn inlet_figures_are_continuous_in_flight_mach_number() {
         "captured flow ratio",
     ];
     let mut failures = Vec::new();
-    for bypass_capacity in [InletParameters::default().bypass_capacity, 0.35] {
+    for bypass_capacity in [InletParameters::default().bypass_capacity, 0.5] {
         let inlet = Inlet::new(
             tbcc::gas::GasModel::thermally_perfect_jet_a(),
             InletParameters {
@@ -84,13 +86,12 @@ fn inlet_figures_are_continuous_in_flight_mach_number() {
                 let solution = solve(&inlet, mach, demand);
                 if solution.unstart != previous.unstart {
                     unstarts += 1;
-                } else {
-                    let (a, b) = (figures(&inlet, &previous), figures(&inlet, &solution));
-                    for (j, w) in worst.iter_mut().enumerate() {
-                        let change = (b[j] - a[j]).abs();
-                        if change > w.0 {
-                            *w = (change, mach);
-                        }
+                }
+                let (a, b) = (figures(&inlet, &previous), figures(&inlet, &solution));
+                for (j, w) in worst.iter_mut().enumerate() {
+                    let change = (b[j] - a[j]).abs();
+                    if change > w.0 {
+                        *w = (change, mach);
                     }
                 }
                 previous = solution;

@@ -164,6 +164,11 @@ pub struct InletParameters {
     pub max_bleed_fraction: f64,
     /// Largest fraction of captured flow the bypass doors can dump.
     pub bypass_capacity: f64,
+    /// Excess beyond the doors' capacity, as a fraction of the flow reaching the lip,
+    /// that the throat's stability bypass takes while the terminal shock moves from the
+    /// throat to the lip (from `schedule_start_mach`; faded in from Mach 1, see the
+    /// module notes).
+    pub stability_bypass_band: f64,
     /// Lowest Mach number of the equal-strength schedule table; above it a subcritical
     /// mixed-compression inlet unstarts.
     pub schedule_start_mach: f64,
@@ -181,6 +186,7 @@ impl Default for InletParameters {
             bleed_fraction_per_mach: 0.015,
             max_bleed_fraction: 0.08,
             bypass_capacity: 0.10,
+            stability_bypass_band: 0.05,
             schedule_start_mach: 1.5,
             schedule_mach_step: 0.25,
         }
@@ -301,6 +307,7 @@ impl Inlet {
         )?;
         RangeError::check("maximum bleed fraction", p.max_bleed_fraction, 0.0, 0.3)?;
         RangeError::check("bypass capacity", p.bypass_capacity, 0.0, 0.5)?;
+        RangeError::check("stability-bypass band", p.stability_bypass_band, 0.0, 0.2)?;
         RangeError::check(
             "schedule start Mach number",
             p.schedule_start_mach,
@@ -406,6 +413,14 @@ impl Inlet {
         smoothstep(mach, low, high)
     }
 
+    /// Stability-bypass band at flight Mach `mach`, as a fraction of the flow reaching the
+    /// lip: none in subsonic flight, faded in (cubic smoothstep) from Mach 1 to
+    /// `schedule_start_mach` with the internal contraction (see the module notes).
+    pub fn stability_bypass_band(&self, mach: f64) -> f64 {
+        let p = &self.parameters;
+        p.stability_bypass_band * smoothstep(mach, 1.0, p.schedule_start_mach)
+    }
+
     /// Solves the inlet at `flight` for the engines' `demand`.
     pub fn solve(
         &self,
@@ -500,12 +515,32 @@ impl Inlet {
                 operating.engine_flow = wanted;
                 operating.bypass_flow = (supply - wanted).max(0.0);
             } else if supersonic {
+                // The excess the doors cannot take, at the critical recovery, and how far
+                // the terminal shock has moved from the throat (0) to the lip (1).
+                let residual = supply - wanted - bypass_limit;
+                let band = self.stability_bypass_band(mach) * geometric_capture_flow;
+                let travel = if residual < band {
+                    residual / band
+                } else {
+                    1.0
+                };
                 let expelled_recovery = shock_system.expelled_shock_recovery()?;
                 operating.regime = OperatingRegime::Subcritical;
-                operating.shock_recovery = expelled_recovery;
-                operating.engine_flow = demanded_flow(corrected, expelled_recovery * pi_d * pt0);
-                operating.bypass_flow = bypassed(operating.engine_flow).max(0.0);
-                operating.expelled = true;
+                operating.shock_recovery = critical_shock_recovery
+                    + (expelled_recovery - critical_shock_recovery) * smoothstep(travel, 0.0, 1.0);
+                operating.engine_flow =
+                    demanded_flow(corrected, operating.shock_recovery * pi_d * pt0);
+                // The stability bypass takes the rest of the excess until the shock reaches
+                // the lip; from there on what it took at the lip stays and the rest spills.
+                let stability_bypass = if travel < 1.0 {
+                    supply - operating.engine_flow - bypass_limit
+                } else if band > 0.0 {
+                    band + wanted - operating.engine_flow
+                } else {
+                    0.0
+                };
+                operating.bypass_flow = (bypass_limit + stability_bypass).max(0.0);
+                operating.expelled = travel >= 1.0;
             } else {
                 operating.regime = OperatingRegime::Subcritical;
                 operating.engine_flow = wanted;
