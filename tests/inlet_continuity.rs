@@ -119,3 +119,75 @@ fn inlet_figures_are_continuous_in_flight_mach_number() {
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+/// Demand fraction step of the restart sweep.
+const DEMAND_STEP: f64 = 1e-3;
+
+/// The restart and the unstart are continuous in the engines' demand: at fixed flight
+/// conditions (Mach 1.2-3, 50 kPa path, plant bypass capacity 0.5) a demand falling from
+/// 110 % to 5 % of the critical supply moves the terminal shock from the throat through the
+/// stability-bypass band to the lip without a jump in recovery, flows or drag, nothing
+/// spills while the shock is inside the cowl, and the stability bypass takes the excess
+/// the doors cannot.
+#[test]
+fn terminal_shock_travels_continuously_from_the_throat_to_the_lip() {
+    let inlet = Inlet::new(
+        tbcc::gas::GasModel::thermally_perfect_jet_a(),
+        InletParameters {
+            bypass_capacity: 0.5,
+            ..InletParameters::default()
+        },
+    )
+    .unwrap();
+    let mut failures = Vec::new();
+    for mach in [1.2, 1.6, 2.0, 3.0] {
+        let altitude = constant_dynamic_pressure_altitude(mach, 50e3).unwrap();
+        let flight = FlightState::new(mach, altitude, 0.0).unwrap();
+        let supply = inlet
+            .solve(&flight, EngineDemand::Critical)
+            .unwrap()
+            .engine_corrected_flow;
+        let mut previous = solve(&inlet, mach, 1.1 * supply);
+        let mut worst = [0.0f64; 4];
+        let (mut inside, mut expelled) = (0, 0);
+        for k in 1..=1050 {
+            let demand = (1.1 - DEMAND_STEP * f64::from(k)) * supply;
+            let solution = solve(&inlet, mach, demand);
+            let (a, b) = (figures(&inlet, &previous), figures(&inlet, &solution));
+            for (w, (x, y)) in worst.iter_mut().zip(a.iter().zip(&b)) {
+                *w = w.max((y - x).abs());
+            }
+            let doors = inlet.parameters().bypass_capacity * solution.geometric_capture_flow;
+            if solution.terminal_shock_expelled {
+                expelled += 1;
+            } else if solution.bypass_flow > doors * (1.0 + 1e-9) {
+                inside += 1;
+                let lip_flow = solution.geometric_capture_flow;
+                if (solution.captured_flow - lip_flow).abs() > 1e-9 * lip_flow {
+                    failures.push(format!(
+                        "Mach {mach}, demand {demand:.2}: the shock is inside the cowl but \
+                         {:.3} kg/s spill behind it",
+                        lip_flow - solution.captured_flow
+                    ));
+                }
+            }
+            previous = solution;
+        }
+        println!(
+            "Mach {mach}: {inside} demands with the shock inside the cowl and the stability \
+             bypass open, {expelled} expelled; largest change per {DEMAND_STEP} of the supply: \
+             drag coefficient {:.2e}, recovery {:.2e}, engine flow {:.2e}, captured flow {:.2e}",
+            worst[0], worst[1], worst[2], worst[3]
+        );
+        if worst[0] > MAX_DRAG_COEFFICIENT_STEP || worst[1..].iter().any(|w| *w > MAX_FRACTION_STEP)
+        {
+            failures.push(format!("Mach {mach}: a jump in demand: {worst:?}"));
+        }
+        if inside == 0 || expelled == 0 {
+            failures.push(format!(
+                "Mach {mach}: {inside} demands with the stability bypass open, {expelled} expelled"
+            ));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}

@@ -9,9 +9,15 @@
 //! * Schedule: below the design Mach number the ramps and cowl are set to the
 //!   equal-strength deflections of the flight Mach number (tabulated every
 //!   `schedule_mach_step` from `schedule_start_mach` to the design Mach number and
-//!   interpolated linearly); between Mach 1 and `schedule_start_mach` the deflections of
-//!   the first table row are faded in as `((M - 1)/(M_start - 1))^2`, so that every wave
-//!   stays attached and vanishes smoothly at Mach 1; at and below Mach 1 the ramps are
+//!   interpolated by the monotone piecewise cubic of Fritsch & Carlson, SIAM J. Numer.
+//!   Anal. 17(2), 1980, with zero slope at the design row: C1, so that the geometry has
+//!   no corners in Mach number and reaches its design setting smoothly); between Mach 1
+//!   and `schedule_start_mach` the first row is faded in as `d_0 (t^2 + (2 - s) t^3
+//!   (1 - t))`, `t = (M - 1)/(M_start - 1)`, `s` the row's relative slope
+//!   `(M_start - 1) d_0'/d_0`: the former `t^2` start near Mach 1 (every wave attached,
+//!   vanishing smoothly at Mach 1) meeting the table with its slope (the former
+//!   linear table and `t^2` fade had corners at every row, the largest at the schedule
+//!   start, a kink in installed thrust, issue 14); at and below Mach 1 the ramps are
 //!   flat. Above the design Mach number the geometry stays at design. The hinged panels
 //!   keep their design lengths and the lip is fixed ([`geometry`]), so the shocks stand
 //!   ahead of the lip below design (spillage, mass-flow ratio below one) and inside the
@@ -69,9 +75,28 @@
 //!   further ahead of the lip spill the rest supersonically: the intake/engine matching
 //!   of variable-ramp intakes (Seddon & Goldsmith, *Intake Aerodynamics*, on variable
 //!   geometry and intake-engine matching). The inlet stays started, with its supersonic
-//!   additive drag, where it would otherwise unstart: the unstart, a step in thrust, is
-//!   left for demands the over-turned ramp cannot match. The solution remains a pure
+//!   additive drag, where it would otherwise unstart. The solution remains a pure
 //!   function of (flight state, geometry, demand).
+//! * Restart and unstart as a continuous process: what the over-turned ramp and the doors
+//!   cannot take (the residual `R`, at the critical recovery) moves the terminal shock
+//!   upstream from the throat, and the throat's stability bypass takes it, its flow rising
+//!   as the shock moves over it (the stability bleed that holds the terminal shock of a
+//!   mixed-compression inlet inside the cowl; Seddon & Goldsmith, *Intake Aerodynamics*,
+//!   on terminal-shock stability and throat bleed). Over the band `0 < R < b W_g`
+//!   (`stability_bypass_band` b, default 0.05 of the flow reaching the lip: an
+//!   engineering assumption of the order of throat-bleed flows; faded in as a cubic
+//!   smoothstep from Mach 1, where there is no internal contraction, to
+//!   `schedule_start_mach`) the shock travels `t = R/(b W_g)` of the way to the lip and
+//!   the shock recovery goes from the started to the expelled value as
+//!   `pi_c + (pi_e - pi_c) smoothstep(t)` (C1 at both ends); the engines take their
+//!   corrected demand at that recovery and nothing spills. At `t = 1` the shock reaches
+//!   the lip: beyond it the stability bypass keeps what it took there and the rest spills
+//!   (subcritical, expelled; unstart above `schedule_start_mach`). Restart and unstart
+//!   are therefore continuous in flight Mach number and demand (the former model jumped
+//!   from the expelled shock to the started inlet where the over-turn first matched: a
+//!   thrust step of 2-2.9 % near Mach 1.53-1.76 on the fast climbs of
+//!   tests/tbcc_no_steps.rs, issue 14). The stability-bypass flow leaves with the bypass
+//!   flow (its drag, [`drag::bypass_drag`]).
 
 pub mod design;
 pub mod drag;
@@ -107,6 +132,49 @@ pub fn smoothstep(x: f64, low: f64, high: f64) -> f64 {
     t * t * (3.0 - 2.0 * t)
 }
 
+/// Cubic Hermite interpolation at `t` in [0, 1] of an interval of width `width` with the
+/// values `start`, `end` and the slopes (per unit of the interval's variable)
+/// `start_slope`, `end_slope` at its ends.
+pub fn cubic_hermite(
+    t: f64,
+    width: f64,
+    (start, start_slope): (f64, f64),
+    (end, end_slope): (f64, f64),
+) -> f64 {
+    let (t2, t3) = (t * t, t * t * t);
+    (2.0 * t3 - 3.0 * t2 + 1.0) * start
+        + (t3 - 2.0 * t2 + t) * width * start_slope
+        + (-2.0 * t3 + 3.0 * t2) * end
+        + (t3 - t2) * width * end_slope
+}
+
+/// Slopes of the monotone piecewise-cubic (Fritsch-Carlson) interpolant through
+/// `points` (x increasing): the three-point slope inside, limited to three times the
+/// smaller neighbouring secant and zero where the secants change sign; the one-sided
+/// secant at the first point and `end_slope` at the last.
+fn monotone_slopes(points: &[(f64, f64)], end_slope: f64) -> Vec<f64> {
+    let secant = |i: usize| (points[i + 1].1 - points[i].1) / (points[i + 1].0 - points[i].0);
+    let last = points.len() - 1;
+    (0..=last)
+        .map(|i| {
+            if i == last {
+                end_slope
+            } else if i == 0 {
+                secant(0)
+            } else {
+                let (before, after) = (secant(i - 1), secant(i));
+                if before * after <= 0.0 {
+                    return 0.0;
+                }
+                let (h0, h1) = (points[i].0 - points[i - 1].0, points[i + 1].0 - points[i].0);
+                let three_point = (h1 * before + h0 * after) / (h0 + h1);
+                let limit = 3.0 * before.abs().min(after.abs());
+                three_point.clamp(-limit, limit)
+            }
+        })
+        .collect()
+}
+
 /// Why an inlet solution could not be computed.
 #[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
 pub enum InletError {
@@ -139,8 +207,9 @@ pub enum OperatingRegime {
     Supercritical,
     /// Terminal shock at the throat (bypass doors may dump an excess).
     Critical,
-    /// Engines demand less than the inlet supplies and the bypass can absorb: the excess
-    /// spills ahead of the lip.
+    /// Engines demand less than the inlet supplies and the bypass doors can absorb: the
+    /// terminal shock stands upstream of the throat, inside the cowl with the stability
+    /// bypass taking the excess, or expelled to the lip with the rest spilling.
     Subcritical,
 }
 
@@ -241,7 +310,7 @@ pub struct InletSolution {
     pub bleed_flow: f64,
     /// Bleed flow over captured flow.
     pub bleed_fraction: f64,
-    /// Flow dumped by the bypass doors, kg/s.
+    /// Flow dumped by the bypass doors and the stability bypass, kg/s.
     pub bypass_flow: f64,
     /// Flow delivered to the engines, kg/s.
     pub engine_flow: f64,
@@ -267,8 +336,9 @@ pub struct Inlet {
     parameters: InletParameters,
     design: EqualStrengthDesign,
     geometry: RampGeometry,
-    /// Schedule rows: Mach number and the equal-strength deflections there.
-    schedule: Vec<(f64, [f64; OBLIQUE_SHOCKS])>,
+    /// Schedule rows: Mach number, the equal-strength deflections there and their Mach
+    /// slopes (of the monotone cubic through the rows).
+    schedule: Vec<ScheduleRow>,
 }
 
 /// Design-point free stream of `parameters` at Mach `mach`.
@@ -335,6 +405,7 @@ impl Inlet {
             mach += p.schedule_mach_step;
         }
         schedule.push((p.design_mach, design.deflections));
+        let schedule = schedule_rows(&schedule);
         Ok(Inlet {
             gas_model,
             parameters,
@@ -370,28 +441,43 @@ impl Inlet {
     /// Scheduled deflections of the three ramp shocks and the cowl shock at flight Mach
     /// `mach`, rad (see the module notes).
     pub fn scheduled_deflections(&self, mach: f64) -> [f64; OBLIQUE_SHOCKS] {
-        let (first_mach, first) = self.schedule[0];
+        let first = &self.schedule[0];
         if mach <= 1.0 {
             return [0.0; OBLIQUE_SHOCKS];
         }
-        if mach < first_mach {
-            let fade = ((mach - 1.0) / (first_mach - 1.0)).powi(2);
-            return first.map(|deflection| fade * deflection);
+        if mach < first.mach {
+            // The fade t^2 + (2 - s) t^3 (1 - t): zero value and slope at Mach 1, the first
+            // row's value and slope (s, relative) at its Mach number.
+            let width = first.mach - 1.0;
+            let t = (mach - 1.0) / width;
+            let mut deflections = first.deflections;
+            for (deflection, slope) in deflections.iter_mut().zip(first.slopes) {
+                if *deflection > 0.0 {
+                    let relative_slope = width * slope / *deflection;
+                    *deflection *= t * t + (2.0 - relative_slope) * t * t * t * (1.0 - t);
+                }
+            }
+            return deflections;
         }
         let upper = self
             .schedule
             .iter()
-            .position(|&(row_mach, _)| row_mach >= mach)
+            .position(|row| row.mach >= mach)
             .unwrap_or(self.schedule.len() - 1);
         if upper == 0 {
-            return first;
+            return first.deflections;
         }
-        let (m0, d0) = self.schedule[upper - 1];
-        let (m1, d1) = self.schedule[upper];
-        let weight = ((mach - m0) / (m1 - m0)).clamp(0.0, 1.0);
-        let mut deflections = d0;
-        for (deflection, high) in deflections.iter_mut().zip(d1) {
-            *deflection += weight * (high - *deflection);
+        let (low, high) = (&self.schedule[upper - 1], &self.schedule[upper]);
+        let width = high.mach - low.mach;
+        let t = ((mach - low.mach) / width).clamp(0.0, 1.0);
+        let mut deflections = [0.0; OBLIQUE_SHOCKS];
+        for (i, deflection) in deflections.iter_mut().enumerate() {
+            *deflection = cubic_hermite(
+                t,
+                width,
+                (low.deflections[i], low.slopes[i]),
+                (high.deflections[i], high.slopes[i]),
+            );
         }
         deflections
     }
@@ -650,6 +736,40 @@ impl Inlet {
             state,
         })
     }
+}
+
+/// One row of the ramp schedule.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct ScheduleRow {
+    mach: f64,
+    /// Equal-strength deflections at `mach`, rad.
+    deflections: [f64; OBLIQUE_SHOCKS],
+    /// Their Mach-number slopes, rad.
+    slopes: [f64; OBLIQUE_SHOCKS],
+}
+
+/// The schedule rows of the equal-strength `rows` (Mach number, deflections) with the
+/// slopes of each deflection's monotone cubic through them, zero at the design row (the
+/// last), where the panels reach the design geometry they keep above it.
+fn schedule_rows(rows: &[(f64, [f64; OBLIQUE_SHOCKS])]) -> Vec<ScheduleRow> {
+    let mut schedule: Vec<ScheduleRow> = rows
+        .iter()
+        .map(|&(mach, deflections)| ScheduleRow {
+            mach,
+            deflections,
+            slopes: [0.0; OBLIQUE_SHOCKS],
+        })
+        .collect();
+    if rows.len() < 2 {
+        return schedule;
+    }
+    for shock in 0..OBLIQUE_SHOCKS {
+        let points: Vec<(f64, f64)> = rows.iter().map(|(m, d)| (*m, d[shock])).collect();
+        for (row, slope) in schedule.iter_mut().zip(monotone_slopes(&points, 0.0)) {
+            row.slopes[shock] = slope;
+        }
+    }
+    schedule
 }
 
 /// The external compression at one set of deflections.

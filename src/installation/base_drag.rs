@@ -29,7 +29,7 @@
 
 use super::InstallationError;
 use crate::error::RangeError;
-use crate::inlet::InletSolution;
+use crate::inlet::{cubic_hermite, InletSolution};
 
 /// Base drag coefficient against flight Mach number (Fleeman 2006), with its vacuum bound.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -62,15 +62,13 @@ impl BasePressureCorrelation {
         } else if mach >= high {
             self.supersonic(mach).0
         } else {
-            let ((value_low, slope_low), (value_high, slope_high)) =
-                (self.subsonic(low), self.supersonic(high));
             let width = high - low;
-            let t = (mach - low) / width;
-            let (t2, t3) = (t * t, t * t * t);
-            (2.0 * t3 - 3.0 * t2 + 1.0) * value_low
-                + (t3 - 2.0 * t2 + t) * width * slope_low
-                + (-2.0 * t3 + 3.0 * t2) * value_high
-                + (t3 - t2) * width * slope_high
+            cubic_hermite(
+                (mach - low) / width,
+                width,
+                self.subsonic(low),
+                self.supersonic(high),
+            )
         };
         if mach > 0.0 {
             fit.min(2.0 / (gamma * mach * mach))
