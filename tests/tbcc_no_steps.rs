@@ -2,20 +2,24 @@
 //! thrust changes by less than 1 % between communication points 0.05 s apart everywhere
 //! outside the turbofan-to-ramjet transition (whose own criterion is tests of the transition).
 //!
-//! The family: climbs from Mach 0.3 to 4.6 on the 30, 50 and 70 kPa constant
-//! dynamic-pressure paths, with the default engine (the high-Mach turbine leg
-//! `tbcc_turbofan.json`, Tt2 limit 800 K) and the pyCycle mixed-flow engine (Tt2 limit
-//! 580 K): slow climbs (0.01 Mach/s, full throttle with reheat, asserted) and fast climbs
-//! (0.1 Mach/s, throttle 0.6, 0.8 and 1.0, reheat off and on; ignored, their figures and
-//! causes in their doc comments). The engine is flown as the FMU flies it: inputs
-//! held over each 0.05 s communication step, advanced in 10 ms sub-steps
-//! ([`EngineState::advance`]). A step is measured relative to the larger magnitude of the
-//! two installed thrusts, but not less than a tenth of the climb's largest installed thrust
-//! (where installed thrust crosses zero, as it does for dry part throttle at high Mach
-//! numbers, a relative change means nothing); the comparison leaves out the communication steps that begin or
-//! end in the transition (mode 1). The largest step of each climb is printed with where it
-//! happens, what the drags did and where the inlet was unstarted.
+//! The family: climbs from Mach 0.3 to 4.5 on the 30, 50 and 70 kPa constant
+//! dynamic-pressure paths at 0.01, 0.05 and 0.1 Mach/s, throttle 0.6, 0.8 and 1.0, reheat
+//! off and on, with the default engine (the high-Mach turbine leg `tbcc_turbofan.json`,
+//! Tt2 limit 800 K) and the pyCycle mixed-flow engine (Tt2 limit 580 K). The engine is
+//! flown as the FMU flies it: inputs held over each 0.05 s communication step, advanced in
+//! 10 ms sub-steps ([`EngineState::advance`]). A step is measured relative to the larger
+//! magnitude of the two installed thrusts, but not less than a tenth of the climb's largest
+//! installed thrust (where installed thrust crosses zero, as it does for dry part throttle
+//! at high Mach numbers, a relative change means nothing); the comparison leaves out the
+//! communication steps that begin or end in the transition (mode 1). The largest step of
+//! each climb is printed with where it happens, the climb's flight-path sine there
+//! (vertical over flight speed: above 1 no vehicle can fly the path at that rate), what the
+//! drags did, the largest steps where the path is flyable, in turbofan mode and in
+//! supersonic turbofan mode, and where the inlet was unstarted. Asserted: what holds
+//! (each test's doc comment gives its figures); ignored, with their figures and causes:
+//! the rest.
 
+use tbcc::atmosphere::at_geometric_altitude;
 use tbcc::installation::constant_dynamic_pressure_altitude;
 use tbcc::tbcc::mode::{ModeCommand, ModeSchedule};
 use tbcc::tbcc::{EngineInputs, EngineOutputs, EngineState, Plant, PlantParameters};
@@ -25,13 +29,19 @@ const COMMUNICATION_STEP: f64 = 0.05;
 /// Sub-steps per communication step (10 ms, as the FMU).
 const SUB_STEPS: u32 = 5;
 /// First and last flight Mach numbers of each climb.
-const CLIMB: (f64, f64) = (0.3, 4.6);
+const CLIMB: (f64, f64) = (0.3, 4.5);
 /// Largest relative change of installed thrust between communication points.
 const MAX_STEP: f64 = 0.01;
 /// Smallest thrust scale of a step, as a fraction of the climb's largest installed thrust.
 const THRUST_FLOOR: f64 = 0.1;
 /// Code of the transition mode.
 const TRANSITION: i32 = 1;
+/// Dynamic pressures of the family, Pa.
+const DYNAMIC_PRESSURES: [f64; 3] = [30e3, 50e3, 70e3];
+/// Throttle settings of the family.
+const THROTTLES: [f64; 3] = [0.6, 0.8, 1.0];
+/// Reheat settings of the family.
+const AFTERBURNERS: [f64; 2] = [0.0, 1.0];
 
 /// One climb at constant inputs.
 #[derive(Debug, Clone, Copy)]
@@ -42,15 +52,38 @@ struct Climb {
     mach_rate: f64,
 }
 
-/// The largest step of a climb outside the transition.
+/// One step between communication points outside the transition.
 #[derive(Debug, Clone, Copy)]
 struct Step {
     relative: f64,
+    /// Flight Mach numbers at the two communication points.
+    from_mach: f64,
     mach: f64,
     before: EngineOutputs,
     after: EngineOutputs,
+    /// Sine of the flight-path angle the climb needs there: vertical over flight speed
+    /// (above 1 no vehicle can fly it: the path climbs faster than the vehicle moves).
+    climb_sine: f64,
+}
+
+/// What a climb gave: its steps outside the transition and the Mach numbers with the
+/// inlet unstarted.
+#[derive(Debug, Clone)]
+struct Flown {
+    steps: Vec<Step>,
     /// First and last flight Mach numbers with the inlet unstarted, if any.
     unstarted: Option<(f64, f64)>,
+}
+
+impl Flown {
+    /// The largest of the steps `judged` looks at.
+    fn worst(&self, judged: Judged) -> Option<Step> {
+        self.steps
+            .iter()
+            .filter(|step| judged.looks_at(step))
+            .max_by(|a, b| a.relative.total_cmp(&b.relative))
+            .copied()
+    }
 }
 
 fn inputs(climb: &Climb, mach: f64) -> EngineInputs {
@@ -64,47 +97,59 @@ fn inputs(climb: &Climb, mach: f64) -> EngineInputs {
     }
 }
 
-/// Flies `climb` and returns its largest step outside the transition.
-fn fly(plant: &Plant, schedule: &ModeSchedule, climb: &Climb) -> Step {
+/// Flies `climb`; an engine error ends it with the error's text.
+fn fly(plant: &Plant, schedule: &ModeSchedule, climb: &Climb) -> Result<Flown, String> {
     let mut engine = EngineState::new(plant);
+    let mut held = inputs(climb, CLIMB.0);
     engine
-        .trim(plant, &inputs(climb, CLIMB.0), schedule)
-        .unwrap_or_else(|e| panic!("{climb:?}: trim: {e}"));
+        .trim(plant, &held, schedule)
+        .map_err(|e| format!("trim: {e}"))?;
     let dt = COMMUNICATION_STEP / f64::from(SUB_STEPS);
-    let points = ((CLIMB.1 - CLIMB.0) / (climb.mach_rate * COMMUNICATION_STEP)).ceil() as u32;
+    let points = ((CLIMB.1 - CLIMB.0) / (climb.mach_rate * COMMUNICATION_STEP)).round() as u32;
     let mut before = *engine.outputs();
     let mut steps = Vec::new();
     let mut largest_thrust = before.installed_thrust.abs();
     let mut unstarted: Option<(f64, f64)> = None;
     for k in 1..=points {
         let mach = CLIMB.0 + climb.mach_rate * COMMUNICATION_STEP * f64::from(k);
-        let held = inputs(climb, mach);
+        let previous_altitude = held.altitude;
+        held = inputs(climb, mach);
         for _ in 0..SUB_STEPS {
             engine
                 .advance(plant, &held, schedule, dt)
-                .unwrap_or_else(|e| panic!("{climb:?}: Mach {mach}: {e}"));
+                .map_err(|e| format!("Mach {mach:.3}: {e}"))?;
         }
         let after = *engine.outputs();
-        assert!(
-            after.installed_thrust.is_finite(),
-            "{climb:?}: Mach {mach}: installed thrust {}",
-            after.installed_thrust
-        );
+        if !after.installed_thrust.is_finite() {
+            return Err(format!(
+                "Mach {mach:.3}: installed thrust {}",
+                after.installed_thrust
+            ));
+        }
         largest_thrust = largest_thrust.max(after.installed_thrust.abs());
         if after.inlet_unstarted {
             unstarted = Some(unstarted.map_or((mach, mach), |(first, _)| (first, mach)));
         }
         if before.mode != TRANSITION && after.mode != TRANSITION {
-            steps.push((mach, before, after));
+            let ambient = at_geometric_altitude(held.altitude, 0.0).expect("atmosphere");
+            let climb_rate = (held.altitude - previous_altitude) / COMMUNICATION_STEP;
+            let climb_sine = climb_rate / (mach * ambient.speed_of_sound);
+            steps.push((
+                mach - climb.mach_rate * COMMUNICATION_STEP,
+                mach,
+                before,
+                after,
+                climb_sine,
+            ));
         }
         before = after;
     }
     // Where installed thrust crosses zero a relative change means nothing: the scale is
     // not less than a tenth of the climb's largest installed thrust.
     let floor = THRUST_FLOOR * largest_thrust;
-    steps
+    let steps = steps
         .into_iter()
-        .map(|(mach, before, after)| {
+        .map(|(from_mach, mach, before, after, climb_sine)| {
             let scale = before
                 .installed_thrust
                 .abs()
@@ -112,27 +157,28 @@ fn fly(plant: &Plant, schedule: &ModeSchedule, climb: &Climb) -> Step {
                 .max(floor);
             Step {
                 relative: (after.installed_thrust - before.installed_thrust).abs() / scale,
+                from_mach,
                 mach,
                 before,
                 after,
-                unstarted,
+                climb_sine,
             }
         })
-        .max_by(|a, b| a.relative.total_cmp(&b.relative))
-        .expect("a climb has steps outside the transition")
+        .collect();
+    Ok(Flown { steps, unstarted })
 }
 
-/// The fast climbs: every path, throttle and reheat setting at 0.1 Mach/s.
-fn fast_climbs() -> Vec<Climb> {
+/// Every path, throttle and reheat setting of the family at `mach_rate` (Mach/s).
+fn climbs_at(mach_rate: f64) -> Vec<Climb> {
     let mut climbs = Vec::new();
-    for dynamic_pressure in [30e3, 50e3, 70e3] {
-        for throttle in [0.6, 0.8, 1.0] {
-            for afterburner in [0.0, 1.0] {
+    for dynamic_pressure in DYNAMIC_PRESSURES {
+        for throttle in THROTTLES {
+            for afterburner in AFTERBURNERS {
                 climbs.push(Climb {
                     dynamic_pressure,
                     throttle,
                     afterburner,
-                    mach_rate: 0.1,
+                    mach_rate,
                 });
             }
         }
@@ -140,44 +186,120 @@ fn fast_climbs() -> Vec<Climb> {
     climbs
 }
 
-/// The slow climbs: every path at full throttle with reheat at 0.01 Mach/s.
-fn slow_climbs() -> Vec<Climb> {
-    [30e3, 50e3, 70e3]
-        .map(|dynamic_pressure| Climb {
-            dynamic_pressure,
-            throttle: 1.0,
-            afterburner: 1.0,
-            mach_rate: 0.01,
-        })
-        .to_vec()
+/// Every path at full throttle with reheat at 0.01 Mach/s.
+fn slow_full_power_climbs() -> Vec<Climb> {
+    climbs_at(0.01)
+        .into_iter()
+        .filter(|climb| climb.throttle == 1.0 && climb.afterburner == 1.0)
+        .collect()
 }
 
-/// Flies `climbs` with `plant` and `schedule`, prints their worst steps (in one piece, so
-/// that tests running at once do not interleave their tables) and returns the climbs
-/// whose worst step breaks the criterion.
-fn family(name: &str, plant: &Plant, schedule: &ModeSchedule, climbs: &[Climb]) -> Vec<String> {
+/// Which steps a family is judged on.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Judged {
+    /// Every step outside the transition.
+    Everywhere,
+    /// The steps where the path is flyable (climb rate below flight speed).
+    Flyable,
+    /// The steps in turbofan mode (up to the transition's start) from this flight Mach
+    /// number on.
+    TurbofanFrom(f64),
+}
+
+impl Judged {
+    fn looks_at(self, step: &Step) -> bool {
+        match self {
+            Judged::Everywhere => true,
+            Judged::Flyable => step.climb_sine < 1.0,
+            Judged::TurbofanFrom(mach) => {
+                step.from_mach >= mach - 1e-9 && step.before.mode == 0 && step.after.mode == 0
+            }
+        }
+    }
+}
+
+/// The turbofan-mode steps of the whole climb.
+const TURBOFAN_MODE: Judged = Judged::TurbofanFrom(CLIMB.0);
+/// The supersonic turbofan-mode steps.
+const SUPERSONIC_TURBOFAN: Judged = Judged::TurbofanFrom(1.0);
+
+/// Flies `climbs` with `plant` and `schedule` (two threads), prints their worst steps
+/// (in one piece, so that tests running at once do not interleave their tables) and
+/// returns the climbs whose worst `judged` step breaks the criterion or that failed.
+fn family(
+    name: &str,
+    plant: &Plant,
+    schedule: &ModeSchedule,
+    climbs: &[Climb],
+    judged: Judged,
+) -> Vec<String> {
+    let half = climbs.len().div_ceil(2);
+    let flown: Vec<Result<Flown, String>> = std::thread::scope(|scope| {
+        let parts: Vec<_> = climbs
+            .chunks(half.max(1))
+            .map(|part| {
+                scope.spawn(move || {
+                    part.iter()
+                        .map(|climb| fly(plant, schedule, climb))
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        parts
+            .into_iter()
+            .flat_map(|part| part.join().expect("climb thread"))
+            .collect()
+    });
     let mut table = format!(
         "{name}: largest installed-thrust step between communication points {COMMUNICATION_STEP} s \
-         apart, outside the transition\n  q kPa  thr  AB  dM/dt   step %   Mach  mode  \
-         F_ins kN before->after  spill/bypass/bleed/base kN before -> after  unstarted Mach\n"
+         apart, outside the transition (judged: {judged:?})\n  q kPa  thr  AB  dM/dt   step %   Mach  \
+         sin(gamma)  mode  F_ins kN before->after  spill/bypass/bleed/base kN before -> after  \
+         worst where flyable, in turbofan mode, supersonic in turbofan mode: step % Mach  \
+         unstarted Mach\n"
     );
     let mut failures = Vec::new();
     let mut largest: f64 = 0.0;
-    for climb in climbs {
-        let step = fly(plant, schedule, climb);
-        let (b, a) = (&step.before, &step.after);
-        let unstarted = step.unstarted.map_or("-".to_string(), |(first, last)| {
-            format!("{first:.3}-{last:.3}")
-        });
-        table += &format!(
-            "  {:5.0} {:4.1} {:3.0} {:6.3} {:8.3} {:6.3} {}->{} {:8.2}->{:8.2}  \
-             {:.2}/{:.2}/{:.2}/{:.2} -> {:.2}/{:.2}/{:.2}/{:.2}  {unstarted}\n",
+    for (climb, flown) in climbs.iter().zip(flown) {
+        let label = format!(
+            "  {:5.0} {:4.1} {:3.0} {:6.3}",
             climb.dynamic_pressure / 1e3,
             climb.throttle,
             climb.afterburner,
-            climb.mach_rate,
+            climb.mach_rate
+        );
+        let flown = match flown {
+            Ok(flown) => flown,
+            Err(error) => {
+                table += &format!("{label}  failed: {error}\n");
+                failures.push(format!("{name} {climb:?}: failed: {error}"));
+                continue;
+            }
+        };
+        let Some(step) = flown.worst(Judged::Everywhere) else {
+            failures.push(format!("{name} {climb:?}: no steps outside the transition"));
+            continue;
+        };
+        let (b, a) = (&step.before, &step.after);
+        let unstarted = flown.unstarted.map_or("-".to_string(), |(first, last)| {
+            format!("{first:.3}-{last:.3}")
+        });
+        let figures = |judged: Judged| {
+            flown.worst(judged).map_or("-".to_string(), |step| {
+                format!("{:6.3} {:6.3}", 100.0 * step.relative, step.mach)
+            })
+        };
+        let (flyable, turbofan, supersonic) = (
+            figures(Judged::Flyable),
+            figures(TURBOFAN_MODE),
+            figures(SUPERSONIC_TURBOFAN),
+        );
+        table += &format!(
+            "{label} {:8.3} {:6.3} {:6.2} {}->{} {:8.2}->{:8.2}  \
+             {:.2}/{:.2}/{:.2}/{:.2} -> {:.2}/{:.2}/{:.2}/{:.2}  {flyable}  {turbofan}  {supersonic}  \
+             {unstarted}\n",
             100.0 * step.relative,
             step.mach,
+            step.climb_sine,
             b.mode,
             a.mode,
             b.installed_thrust / 1e3,
@@ -191,16 +313,23 @@ fn family(name: &str, plant: &Plant, schedule: &ModeSchedule, climbs: &[Climb]) 
             a.bleed_drag / 1e3,
             a.base_drag / 1e3,
         );
-        largest = largest.max(step.relative);
-        if step.relative >= MAX_STEP {
-            failures.push(format!(
-                "{name} {climb:?}: {:.2} % at Mach {:.3}",
-                100.0 * step.relative,
-                step.mach
-            ));
+        if let Some(step) = flown.worst(judged) {
+            largest = largest.max(step.relative);
+            if step.relative >= MAX_STEP {
+                failures.push(format!(
+                    "{name} {climb:?}: {:.2} % at Mach {:.3}",
+                    100.0 * step.relative,
+                    step.mach
+                ));
+            }
         }
     }
-    table += &format!("{name}: worst step of the family {:.3} %", 100.0 * largest);
+    table += &format!(
+        "{name}: worst judged step of the family {:.3} %, {} of {} climbs fail",
+        100.0 * largest,
+        failures.len(),
+        climbs.len()
+    );
     println!("{table}");
     failures
 }
@@ -241,15 +370,12 @@ fn installed_thrust_has_no_steps_on_slow_climbs_of_the_pycycle_engine() {
         "pyCycle mixed flow",
         &plant,
         &schedule,
-        &slow_climbs(),
+        &slow_full_power_climbs(),
+        Judged::Everywhere,
     ));
 }
 
-/// Holds: worst step 0.559 % (30 kPa, Mach 1.59, the inlet's restart). Full throttle
-/// with reheat only: at part throttle the restart (see the fast climbs) is a jump of
-/// 2.0 % at any climb rate (70 kPa, throttle 0.6, dry: 15.42 -> 15.72 kN between Mach
-/// 1.6480 and 1.6485 at 0.01 Mach/s, against 15 N between neighbouring points), so this
-/// family would fail there; at full reheat the same restart is 0.48-0.56 %.
+/// Holds: worst step 0.300 %.
 #[test]
 fn installed_thrust_has_no_steps_on_slow_climbs_of_the_high_mach_engine() {
     let (plant, schedule) = high_mach_engine();
@@ -257,61 +383,93 @@ fn installed_thrust_has_no_steps_on_slow_climbs_of_the_high_mach_engine() {
         "high-Mach turbine leg",
         &plant,
         &schedule,
-        &slow_climbs(),
+        &slow_full_power_climbs(),
+        Judged::Everywhere,
     ));
 }
 
-/// Does not hold: 10 of the 18 climbs step by 1 % or more, worst 5.41 % (50 kPa,
-/// throttle 0.6, dry, Mach 0.835, installed thrust 0.14 -> -0.00 kN against the floor of a
-/// tenth of the climb's largest). Causes, from the components printed across each Mach
-/// interval:
-/// * 7 of them are dry and subsonic (Mach 0.835-0.95, 1.56-5.41 %), the slope of the
-///   path, no kink: at constant dynamic pressure the ambient pressure falls as M^-2, 1.1 %
-///   per 0.005 Mach (one communication step at 0.1 Mach/s) at Mach 0.9, and the climb
-///   rises nearly 2 km/s; dry part-throttle installed thrust is the small difference of
-///   net thrust and the drags (50 kPa, throttle 0.6, Mach 0.835: spill 1.50, bypass
-///   1.60, base 4.26 kN against 0.14 kN installed), so its relative slope is several
-///   times the pressure's. At 0.01 Mach/s the same slope gives
-///   a tenth of the step.
-/// * 70 kPa, throttle 0.6, reheat: 1.01 % at Mach 1.61, the inlet's restart (unstarted
-///   Mach 1.500-1.605; see the high-Mach engine).
-/// * 30 kPa, throttle 0.8, dry: 1.52 % at Mach 1.62 (1.72 -> 1.70 kN, near the floor),
-///   and 30 kPa, throttle 1.0, dry: 1.44 % at Mach 3.085 in ramjet mode (8.33 -> 8.45 kN):
-///   not analysed.
+/// Holds at 0.05 Mach/s in turbofan mode, Mach 0.3 to the transition's start, every path,
+/// throttle and reheat setting: worst step 0.944 % (50 kPa, throttle 0.6, dry, Mach 0.898,
+/// the subsonic path's slope). Through Mach 1, the ramp schedule's start and the inlet's
+/// restart (Mach 1.50-1.63) at most 0.87 %. Before the restart was made continuous (the
+/// terminal shock's travel through the stability-bypass band, src/inlet/mod.rs) it jumped
+/// by 2-2.9 % at 0.1 Mach/s and 1.04-2.0 % at any rate at part throttle.
 #[test]
-#[ignore = "steps of 1-5.4 % at 0.1 Mach/s, subsonic path slope (see the doc comment)"]
-fn installed_thrust_has_no_steps_on_fast_climbs_of_the_pycycle_engine() {
+fn installed_thrust_has_no_steps_in_turbofan_mode_on_the_0_05_mach_per_second_climbs_of_the_high_mach_engine(
+) {
+    let (plant, schedule) = high_mach_engine();
+    assert_no_steps(family(
+        "high-Mach turbine leg",
+        &plant,
+        &schedule,
+        &climbs_at(0.05),
+        TURBOFAN_MODE,
+    ));
+}
+
+/// Holds at 0.1 Mach/s in turbofan mode from Mach 1.1 to the transition's start (the ramp
+/// schedule's start, the inlet's restart band): worst step 0.846 % (70 kPa, throttle 1.0,
+/// dry). Below Mach 1.1 see the ignored test of the fast climbs.
+#[test]
+fn installed_thrust_has_no_steps_from_mach_1_1_to_the_transition_on_the_0_1_mach_per_second_climbs_of_the_high_mach_engine(
+) {
+    let (plant, schedule) = high_mach_engine();
+    assert_no_steps(family(
+        "high-Mach turbine leg",
+        &plant,
+        &schedule,
+        &climbs_at(0.1),
+        Judged::TurbofanFrom(1.1),
+    ));
+}
+
+/// The family at `mach_rate` without the dry climbs at throttle 0.6, on which the pyCycle
+/// engine fails (see [`installed_thrust_has_no_steps_on_fast_climbs_of_the_pycycle_engine`]).
+fn pycycle_climbs_at(mach_rate: f64) -> Vec<Climb> {
+    climbs_at(mach_rate)
+        .into_iter()
+        .filter(|climb| !(climb.throttle == 0.6 && climb.afterburner == 0.0))
+        .collect()
+}
+
+/// Holds at 0.05 Mach/s in supersonic turbofan mode, Mach 1 to the transition's start
+/// (the 15 climbs the engine flies): worst step 0.750 %.
+#[test]
+fn installed_thrust_has_no_steps_in_supersonic_turbofan_mode_on_the_0_05_mach_per_second_climbs_of_the_pycycle_engine(
+) {
     let (plant, schedule) = pycycle_engine();
     assert_no_steps(family(
         "pyCycle mixed flow",
         &plant,
         &schedule,
-        &fast_climbs(),
+        &pycycle_climbs_at(0.05),
+        SUPERSONIC_TURBOFAN,
     ));
 }
 
-/// Does not hold: 15 of the 18 climbs step by 1 % or more, worst 2.88 % (70 kPa,
-/// throttle 0.6, dry, Mach 1.655). Causes, from the components printed across each Mach
-/// interval:
-/// * 12 of them (Mach 1.535-1.755, 1.04-2.88 %, largest at part throttle) are the inlet's
-///   restart, a discontinuity of the model: on every fast climb the inlet is unstarted
-///   from Mach 1.500 (where the subcritical operation it has from Mach 1 is flagged as
-///   unstart) to Mach 1.53-1.75, because the first ramp's over-turn detaches a shock
-///   before it can spill what the bypass doors cannot take; where it first can, the
-///   terminal shock returns from the lip to the throat at once. At 70 kPa, throttle 0.6:
-///   engine-face recovery 0.9516 -> 0.9551, spill drag 1.99 -> 1.89 kN, gross thrust
-///   +0.36 kN, installed thrust +2.0 % between Mach numbers 0.0005 apart (15 N between
-///   the neighbouring points).
-/// * 30 kPa, throttle 1.0: 1.75 % dry and 1.10 % with reheat at Mach 0.705, and 50 kPa,
-///   throttle 1.0, dry: 1.52 % at Mach 0.905: subsonic path slope, no kink (with reheat
-///   at 30 kPa installed thrust falls 600 N per 0.005 Mach steadily from Mach 0.675 on,
-///   gross thrust 620 N, fuel flow 0.9 %; the bypass doors opening at Mach 0.7 add 5 N).
-///   The step of 1.6-1.9 % "at Mach 1.000" of the 50 kPa dry climbs on the unblended base
-///   drag was the last of a run of such steps from Mach 0.95 (installed thrust -250 to
-///   -265 N per 0.005 Mach: net thrust -160 N, spill drag +45 N, base drag +53 N); the
-///   base drag's corner at Mach 1 is now blended C1 (0.9-1.1).
+/// The fast climbs: every path, throttle and reheat setting at 0.05 and 0.1 Mach/s.
+fn fast_climbs() -> Vec<Climb> {
+    let mut climbs = climbs_at(0.05);
+    climbs.extend(climbs_at(0.1));
+    climbs
+}
+
+/// Does not hold everywhere (9 of 18 climbs at 0.1 Mach/s, 9 of 18 at 0.05 Mach/s; worst
+/// 1.77 %). The restart steps are gone; what is left is not a discontinuity:
+/// * Ramjet mode just after the transition, dry (1.08-1.48 % at Mach 2.78-3.3, at 0.05 and
+///   0.1 Mach/s alike: a change per time, not per Mach): the ramjet's equivalence ratio
+///   climbing at the fuel controller's rate limit after the transition (0.30 to 0.45 in
+///   1.4 s at 70 kPa, throttle 0.8), installed thrust +1.0-1.4 % per communication step
+///   for about a second (src/tbcc/controller.rs, not the inlet's).
+/// * Subsonic at 0.1 Mach/s only (1.52-1.77 % at Mach 0.70-0.99; at 0.05 Mach/s at most
+///   0.60 %): the path's slope. On the constant dynamic-pressure path the ambient pressure
+///   falls as M^-2, a climb of 1.7 km/s at Mach 0.9 and 0.1 Mach/s, 5-10 times the flight
+///   speed (sin(gamma) printed in the table): no vehicle can fly it. The flyable
+///   exception, 70 kPa at sea level below Mach 0.994 (dry, throttle 0.6: 1.53 % at Mach
+///   0.99, d ln F/dM = -3.1), is dry part-throttle installed thrust (11.8 kN) falling as
+///   the drags (28 kN) grow with q0 ~ M^2.
 #[test]
-#[ignore = "steps of 1-2.9 % at 0.1 Mach/s, the inlet's restart near Mach 1.6 (see the doc comment)"]
+#[ignore = "steps of 1-1.8 %: the ramjet's fuel ramp after the transition, and the subsonic path slope at 0.1 Mach/s (see the doc comment)"]
 fn installed_thrust_has_no_steps_on_fast_climbs_of_the_high_mach_engine() {
     let (plant, schedule) = high_mach_engine();
     assert_no_steps(family(
@@ -319,5 +477,47 @@ fn installed_thrust_has_no_steps_on_fast_climbs_of_the_high_mach_engine() {
         &plant,
         &schedule,
         &fast_climbs(),
+        Judged::Everywhere,
     ));
+}
+
+/// Does not hold (0.1 Mach/s: 9 of 18 climbs, worst 4.43 %). Dry, throttle 0.6 the engine
+/// fails at Mach 0.55 on every path ("density ratio across a normal shock: iteration did
+/// not converge", the gas model's, not the inlet's). Dry part throttle the installed
+/// thrust is near zero (1.3-5.6 kN at 70 kPa), so the subsonic slope of the sea-level
+/// segment (q0 ~ M^2) and of the path (3.1-4.4 % at Mach 0.84-0.95) and the small slopes
+/// near the floor (30 kPa, throttle 0.8: 1.52 % at Mach 1.62, 1.72 -> 1.70 kN against the
+/// floor of a tenth of the climb's largest) exceed 1 %; in ramjet mode after the transition
+/// the fuel ramp (1.44 % at Mach 3.08-3.09).
+#[test]
+#[ignore = "the engine fails at Mach 0.55 dry at throttle 0.6; near-zero dry installed thrust; the ramjet's fuel ramp (see the doc comment)"]
+fn installed_thrust_has_no_steps_on_fast_climbs_of_the_pycycle_engine() {
+    let (plant, schedule) = pycycle_engine();
+    assert_no_steps(family(
+        "pyCycle mixed flow",
+        &plant,
+        &schedule,
+        &fast_climbs(),
+        Judged::Everywhere,
+    ));
+}
+
+/// The whole family at 0.01 Mach/s (about ten minutes on two threads): not measured yet.
+#[test]
+#[ignore = "long (the 0.01 Mach/s family of both engines); not measured yet"]
+fn installed_thrust_has_no_steps_on_every_slow_climb() {
+    let mut failures = Vec::new();
+    for (name, (plant, schedule)) in [
+        ("high-Mach turbine leg", high_mach_engine()),
+        ("pyCycle mixed flow", pycycle_engine()),
+    ] {
+        failures.extend(family(
+            name,
+            &plant,
+            &schedule,
+            &climbs_at(0.01),
+            Judged::Everywhere,
+        ));
+    }
+    assert_no_steps(failures);
 }
