@@ -454,20 +454,23 @@ fn fast_climbs() -> Vec<Climb> {
     climbs
 }
 
-/// Does not hold everywhere (9 of 18 climbs at 0.1 Mach/s, 9 of 18 at 0.05 Mach/s; worst
-/// 1.77 %). The restart steps are gone; what is left is not a discontinuity:
-/// * Ramjet mode just after the transition, dry (1.08-1.48 % at Mach 2.78-3.3, at 0.05 and
-///   0.1 Mach/s alike: a change per time, not per Mach): the ramjet's equivalence ratio
-///   climbing at the fuel controller's rate limit after the transition (0.30 to 0.45 in
-///   1.4 s at 70 kPa, throttle 0.8), installed thrust +1.0-1.4 % per communication step
-///   for about a second (src/tbcc/controller.rs, not the inlet's).
-/// * Subsonic at 0.1 Mach/s only (1.52-1.77 % at Mach 0.70-0.99; at 0.05 Mach/s at most
-///   0.60 %): the path's slope. On the constant dynamic-pressure path the ambient pressure
-///   falls as M^-2, a climb of 1.7 km/s at Mach 0.9 and 0.1 Mach/s, 5-10 times the flight
-///   speed (sin(gamma) printed in the table): no vehicle can fly it. The flyable
-///   exception, 70 kPa at sea level below Mach 0.994 (dry, throttle 0.6: 1.53 % at Mach
-///   0.99, d ln F/dM = -3.1), is dry part-throttle installed thrust (11.8 kN) falling as
-///   the drags (28 kN) grow with q0 ~ M^2.
+/// Does not hold everywhere (20 of the 36 climbs: 9 of 18 at 0.05 Mach/s, 11 of 18 at 0.1
+/// Mach/s; worst 1.77 %). The restart's steps are gone; what is left is not a
+/// discontinuity:
+/// * Ramjet mode just after the transition, dry (1.09-1.48 % at Mach 2.78-3.16; all 9 at
+///   0.05 Mach/s, 2 at 0.1 Mach/s; the same size at both rates: a change per time, not per
+///   Mach): the ramjet's equivalence ratio climbing at the fuel controller's rate limit
+///   after the transition (0.30 to 0.45 in 1.4 s at 70 kPa, throttle 0.8), installed thrust
+///   +1.0-1.4 % per communication step for about a second (src/tbcc/controller.rs, not the
+///   inlet's).
+/// * Subsonic at 0.1 Mach/s only (9 climbs, 1.02-1.77 % at Mach 0.70-0.99; at 0.05 Mach/s
+///   at most 0.60 %): the path's slope, smooth through Mach 1 (d ln F/dM = -3.5 at 50 kPa,
+///   throttle 0.6, dry, Mach 0.9-1.0). On the constant dynamic-pressure path the ambient
+///   pressure falls as M^-2, a climb of 1.7 km/s at Mach 0.9 and 0.1 Mach/s, 5-10 times
+///   the flight speed (sin(gamma) printed in the table): no vehicle can fly it. The
+///   flyable exception, 70 kPa at sea level below Mach 0.994 (dry, throttle 0.6: 1.53 % at
+///   Mach 0.99, d ln F/dM = -3.1), is dry part-throttle installed thrust (11.8 kN) falling
+///   as the drags (28 kN) grow with q0 ~ M^2.
 #[test]
 #[ignore = "steps of 1-1.8 %: the ramjet's fuel ramp after the transition, and the subsonic path slope at 0.1 Mach/s (see the doc comment)"]
 fn installed_thrust_has_no_steps_on_fast_climbs_of_the_high_mach_engine() {
@@ -481,14 +484,15 @@ fn installed_thrust_has_no_steps_on_fast_climbs_of_the_high_mach_engine() {
     ));
 }
 
-/// Does not hold (0.1 Mach/s: 9 of 18 climbs, worst 4.43 %). Dry, throttle 0.6 the engine
-/// fails at Mach 0.55 on every path ("density ratio across a normal shock: iteration did
-/// not converge", the gas model's, not the inlet's). Dry part throttle the installed
-/// thrust is near zero (1.3-5.6 kN at 70 kPa), so the subsonic slope of the sea-level
-/// segment (q0 ~ M^2) and of the path (3.1-4.4 % at Mach 0.84-0.95) and the small slopes
-/// near the floor (30 kPa, throttle 0.8: 1.52 % at Mach 1.62, 1.72 -> 1.70 kN against the
-/// floor of a tenth of the climb's largest) exceed 1 %; in ramjet mode after the transition
-/// the fuel ramp (1.44 % at Mach 3.08-3.09).
+/// Does not hold (18 of the 36 climbs, 9 at each rate; worst 4.43 %). Dry at throttle 0.6
+/// the engine fails on every path (Mach 0.355 at 0.05 Mach/s, 0.55 at 0.1 Mach/s: "density
+/// ratio across a normal shock: iteration did not converge", the gas model's, not the
+/// inlet's). Dry part throttle the installed thrust is near zero (1.3-5.6 kN at 70 kPa), so
+/// the subsonic slope of the sea-level segment (q0 ~ M^2) and of the path gives 1.56-4.43 %
+/// at Mach 0.84-0.95 (flyable at sea level), and a small slope near the floor 1.52 % (30
+/// kPa, throttle 0.8, 0.1 Mach/s, Mach 1.62, 1.72 -> 1.70 kN against the floor of a tenth
+/// of the climb's largest); in ramjet mode after the transition the fuel ramp gives
+/// 1.42-1.46 % (Mach 2.80-3.09).
 #[test]
 #[ignore = "the engine fails at Mach 0.55 dry at throttle 0.6; near-zero dry installed thrust; the ramjet's fuel ramp (see the doc comment)"]
 fn installed_thrust_has_no_steps_on_fast_climbs_of_the_pycycle_engine() {
