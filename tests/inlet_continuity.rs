@@ -3,9 +3,11 @@
 //! bypass, as a coefficient on q0 A_c) change by bounded amounts between Mach numbers 0.001
 //! apart from Mach 0.3 to 4.5 on the 50 kPa path, through Mach 1 (subsonic spillage to
 //! supersonic capture) and the start of the ramp schedule. Demands from 30 % to 110 % of the
-//! critical supply at Mach 1, with the default bypass capacity and the plant's (0.35). The
-//! only jump allowed is the unstart of the mixed-compression inlet (subcritical above the
-//! schedule start, where the bypass cannot take the excess), reported separately.
+//! critical supply at Mach 1, with the default bypass capacity and the plant's (0.5). The
+//! unstart of the mixed-compression inlet (the terminal shock reaching the lip above the
+//! schedule start) and the restart are held to the same bounds: the terminal shock moves
+//! between the throat and the lip over the stability-bypass band, so neither is a jump.
+//! The number of unstart changes is printed.
 
 use tbcc::flight::FlightState;
 use tbcc::inlet::drag::installation_drag;
@@ -57,7 +59,7 @@ fn inlet_figures_are_continuous_in_flight_mach_number() {
         "captured flow ratio",
     ];
     let mut failures = Vec::new();
-    for bypass_capacity in [InletParameters::default().bypass_capacity, 0.35] {
+    for bypass_capacity in [InletParameters::default().bypass_capacity, 0.5] {
         let inlet = Inlet::new(
             tbcc::gas::GasModel::thermally_perfect_jet_a(),
             InletParameters {
@@ -84,13 +86,12 @@ fn inlet_figures_are_continuous_in_flight_mach_number() {
                 let solution = solve(&inlet, mach, demand);
                 if solution.unstart != previous.unstart {
                     unstarts += 1;
-                } else {
-                    let (a, b) = (figures(&inlet, &previous), figures(&inlet, &solution));
-                    for (j, w) in worst.iter_mut().enumerate() {
-                        let change = (b[j] - a[j]).abs();
-                        if change > w.0 {
-                            *w = (change, mach);
-                        }
+                }
+                let (a, b) = (figures(&inlet, &previous), figures(&inlet, &solution));
+                for (j, w) in worst.iter_mut().enumerate() {
+                    let change = (b[j] - a[j]).abs();
+                    if change > w.0 {
+                        *w = (change, mach);
                     }
                 }
                 previous = solution;
@@ -114,6 +115,78 @@ fn inlet_figures_are_continuous_in_flight_mach_number() {
                     ));
                 }
             }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// Demand fraction step of the restart sweep.
+const DEMAND_STEP: f64 = 1e-3;
+
+/// The restart and the unstart are continuous in the engines' demand: at fixed flight
+/// conditions (Mach 1.2-3, 50 kPa path, plant bypass capacity 0.5) a demand falling from
+/// 110 % to 5 % of the critical supply moves the terminal shock from the throat through the
+/// stability-bypass band to the lip without a jump in recovery, flows or drag, nothing
+/// spills while the shock is inside the cowl, and the stability bypass takes the excess
+/// the doors cannot.
+#[test]
+fn terminal_shock_travels_continuously_from_the_throat_to_the_lip() {
+    let inlet = Inlet::new(
+        tbcc::gas::GasModel::thermally_perfect_jet_a(),
+        InletParameters {
+            bypass_capacity: 0.5,
+            ..InletParameters::default()
+        },
+    )
+    .unwrap();
+    let mut failures = Vec::new();
+    for mach in [1.2, 1.6, 2.0, 3.0] {
+        let altitude = constant_dynamic_pressure_altitude(mach, 50e3).unwrap();
+        let flight = FlightState::new(mach, altitude, 0.0).unwrap();
+        let supply = inlet
+            .solve(&flight, EngineDemand::Critical)
+            .unwrap()
+            .engine_corrected_flow;
+        let mut previous = solve(&inlet, mach, 1.1 * supply);
+        let mut worst = [0.0f64; 4];
+        let (mut inside, mut expelled) = (0, 0);
+        for k in 1..=1050 {
+            let demand = (1.1 - DEMAND_STEP * f64::from(k)) * supply;
+            let solution = solve(&inlet, mach, demand);
+            let (a, b) = (figures(&inlet, &previous), figures(&inlet, &solution));
+            for (w, (x, y)) in worst.iter_mut().zip(a.iter().zip(&b)) {
+                *w = w.max((y - x).abs());
+            }
+            let doors = inlet.parameters().bypass_capacity * solution.geometric_capture_flow;
+            if solution.terminal_shock_expelled {
+                expelled += 1;
+            } else if solution.bypass_flow > doors * (1.0 + 1e-9) {
+                inside += 1;
+                let lip_flow = solution.geometric_capture_flow;
+                if (solution.captured_flow - lip_flow).abs() > 1e-9 * lip_flow {
+                    failures.push(format!(
+                        "Mach {mach}, demand {demand:.2}: the shock is inside the cowl but \
+                         {:.3} kg/s spill behind it",
+                        lip_flow - solution.captured_flow
+                    ));
+                }
+            }
+            previous = solution;
+        }
+        println!(
+            "Mach {mach}: {inside} demands with the shock inside the cowl and the stability \
+             bypass open, {expelled} expelled; largest change per {DEMAND_STEP} of the supply: \
+             drag coefficient {:.2e}, recovery {:.2e}, engine flow {:.2e}, captured flow {:.2e}",
+            worst[0], worst[1], worst[2], worst[3]
+        );
+        if worst[0] > MAX_DRAG_COEFFICIENT_STEP || worst[1..].iter().any(|w| *w > MAX_FRACTION_STEP)
+        {
+            failures.push(format!("Mach {mach}: a jump in demand: {worst:?}"));
+        }
+        if inside == 0 || expelled == 0 {
+            failures.push(format!(
+                "Mach {mach}: {inside} demands with the stability bypass open, {expelled} expelled"
+            ));
         }
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
