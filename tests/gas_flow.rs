@@ -405,3 +405,28 @@ fn rayleigh_heat_addition_solves_within_the_gas_range_at_low_entry_mach() {
     ));
     assert!(rayleigh_heat_addition(&inlet, 0.3, 0.999 * choking).is_ok());
 }
+
+/// A weak normal shock (normal Mach number 1 + 1e-k, as where a nozzle's shock stands
+/// just past its throat) converges in hot products as in air, and its total-pressure
+/// ratio tends to 1 from below as the shock vanishes.
+#[test]
+fn weak_normal_shocks_converge_and_vanish() {
+    let model = GasModel::thermally_perfect_jet_a();
+    for (fuel_air_ratio, total_temperature) in [(0.0, 300.0), (0.03, 1200.0), (0.06, 2200.0)] {
+        let gas = model.gas(fuel_air_ratio).unwrap();
+        let upstream =
+            FlowStation::from_total_temperature(gas, 10.0, 2e5, total_temperature).unwrap();
+        let mut previous = 0.0;
+        for k in 1..=15 {
+            let mach = 1.0 + 10f64.powi(-k);
+            let shock = normal_shock(&upstream, mach)
+                .unwrap_or_else(|e| panic!("f {fuel_air_ratio}, Mach 1 + 1e-{k}: {e}"));
+            let recovery = shock.downstream.total_pressure() / upstream.total_pressure();
+            assert!(
+                recovery <= 1.0 + 1e-12 && recovery >= previous - 1e-12,
+                "f {fuel_air_ratio}, Mach 1 + 1e-{k}: recovery {recovery} after {previous}"
+            );
+            previous = recovery;
+        }
+    }
+}
