@@ -315,7 +315,7 @@ fn turbine_powers_with_cooling() {
         .design(&lpt.exit.total, 0.4463)
         .unwrap();
     let bypass = compression_chain().bypass;
-    let mixed = mixer::design(&model, &lpt_duct.total, &bypass, 0.4463).unwrap();
+    let mixed = mixer::design_to_bypass_mach(&model, &lpt_duct.total, &bypass, 0.4463).unwrap();
     check("mixer ER", mixed.extraction_ratio, 1.05, 1e-9);
     check(
         "Tt mixer",

@@ -21,9 +21,13 @@
 //! method; then `Pt6 = p6 exp((s0(Tt6) - s0(T6))/R)`. If the inlet impulse is below the
 //! sonic impulse the mixer chokes: an error.
 //!
-//! Design: the core stream at its design Mach number fixes the static pressure and
-//! the core area; the bypass area is the one that passes the bypass flow at that same
-//! static pressure (static pressures balanced by construction). Off-design: both areas
+//! Design: one stream at its design Mach number fixes the static pressure and its own
+//! area; the other stream's area is the one that passes its flow at that same static
+//! pressure (static pressures balanced by construction). pyCycle's `Mixer` sizes the
+//! core (`designed_stream = 1`, its default and the mixed-flow case's) to the bypass
+//! stream's static pressure at the bypass duct's design Mach number
+//! ([`design_to_bypass_mach`], pycycle/elements/mixer.py, om-pycycle 4.4.0);
+//! [`design`] is the other choice (`designed_stream = 2`). Off-design: both areas
 //! are fixed, each stream's static state follows from its area, and the static-pressure
 //! mismatch `(p_core - p_bypass)/p_core` is the residual the cycle drives to zero (in
 //! pyCycle through the bypass ratio).
@@ -86,7 +90,8 @@ fn impulse(station: &SizedStation) -> GasResult<f64> {
     Ok(state.pressure * station.area + station.total.mass_flow() * state.velocity)
 }
 
-/// Design: core at `core_mach` sets the static pressure; the bypass area matches it.
+/// Design: core at `core_mach` sets the static pressure; the bypass area matches it
+/// (pyCycle's `designed_stream = 2`).
 pub fn design(
     model: &GasModel,
     core: &FlowStation,
@@ -94,13 +99,31 @@ pub fn design(
     core_mach: f64,
 ) -> GasResult<MixerSolution> {
     let core = SizedStation::at_mach(*core, core_mach)?;
-    let bypass_static = bypass.static_from_pressure(core.statics()?.pressure)?;
-    let bypass = SizedStation {
-        total: *bypass,
-        area: bypass_static.flow_area(bypass.mass_flow())?,
-        static_state: Some(bypass_static),
-    };
+    let bypass = at_static_pressure_of(&core, bypass)?;
     mix(model, core, bypass)
+}
+
+/// Design: bypass at `bypass_mach` sets the static pressure; the core area matches it
+/// (pyCycle's `designed_stream = 1`).
+pub fn design_to_bypass_mach(
+    model: &GasModel,
+    core: &FlowStation,
+    bypass: &FlowStation,
+    bypass_mach: f64,
+) -> GasResult<MixerSolution> {
+    let bypass = SizedStation::at_mach(*bypass, bypass_mach)?;
+    let core = at_static_pressure_of(&bypass, core)?;
+    mix(model, core, bypass)
+}
+
+/// `stream` in the area that passes its flow at `sized`'s static pressure.
+fn at_static_pressure_of(sized: &SizedStation, stream: &FlowStation) -> GasResult<SizedStation> {
+    let state = stream.static_from_pressure(sized.statics()?.pressure)?;
+    Ok(SizedStation {
+        total: *stream,
+        area: state.flow_area(stream.mass_flow())?,
+        static_state: Some(state),
+    })
 }
 
 /// Off-design in the design inlet areas.

@@ -334,7 +334,7 @@ impl Elements {
             lpt_cooling_entry: b.lpt_cooling_entry_pressure_fraction,
             lpt_duct: duct(&ducts.lpt_duct)?,
             bypass_duct: duct(&ducts.bypass_duct)?,
-            mixer: element((), d.mixer_core_mach),
+            mixer: element((), d.mixer_bypass_mach),
             mixer_duct: duct(&ducts.mixer_duct)?,
             afterburner: element(
                 Afterburner::new(
@@ -438,7 +438,7 @@ impl Elements {
         let mixer = self.mixer.run(
             mode,
             |d| &d.mixer,
-            |_, mach| mixer::design(model, core, bypass, mach),
+            |_, mach| mixer::design_to_bypass_mach(model, core, bypass, mach),
             |_, areas| mixer::off_design(model, core, bypass, &areas),
         )?;
         let mixer_duct = self

@@ -333,8 +333,9 @@ pub struct EngineDefinition {
     pub hpt: TurbineDefinition,
     /// Low-pressure turbine.
     pub lpt: TurbineDefinition,
-    /// Design Mach number of the mixer's core inlet (pyCycle: the LPT duct exit).
-    pub mixer_core_mach: f64,
+    /// Design Mach number of the mixer's bypass inlet (pyCycle: the bypass duct exit);
+    /// the core inlet is sized to the bypass stream's static pressure there.
+    pub mixer_bypass_mach: f64,
     /// Afterburner.
     pub afterburner: BurnerDefinition,
     /// Exhaust nozzle.
