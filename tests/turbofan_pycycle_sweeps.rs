@@ -1,7 +1,9 @@
 //! The mixed-flow turbofan against pyCycle's off-design sweeps (tests/data/pycycle_sweeps/,
 //! CEA equilibrium thermodynamics; issue 13, item 3) with frozen and with equilibrium
-//! burner chemistry: tables the largest deviation per sweep and quantity (net thrust, fuel
-//! flow, airflow) and asserts the bound the equilibrium model meets. pyCycle's fuel
+//! chemistry (every station downstream of the burner at equilibrium), for the definition
+//! as it is and with pyCycle's own mixer sizing and map interpolant: tables the largest
+//! deviation per sweep and quantity (net thrust, fuel flow, airflow) and the design point
+//! station by station, and asserts the measured bounds. pyCycle's fuel
 //! enters at zero JANAF enthalpy; the definition reproduces that (sensible enthalpy
 //! +1.492 MJ/kg on the formation enthalpy of Jet-A(g)). Points pyCycle flags as not
 //! converged are left out and named. `cargo test --release --test turbofan_pycycle_sweeps
@@ -12,19 +14,55 @@ mod support;
 use serde_json::Value;
 use support::turbofan::*;
 use tbcc::gas::Chemistry;
+use tbcc::turbofan::definition::MapInterpolation;
 use tbcc::turbofan::Turbofan;
 
 const LBF: f64 = 4.448_221_615_260_5;
 const LBM: f64 = 0.453_592_37;
 const FOOT: f64 = 0.3048;
-/// Largest |deviation| met with equilibrium chemistry (burners and shifting-equilibrium
-/// nozzle) over all sweeps: net thrust, fuel flow, airflow. The issue's 1 % is missed at
-/// Mach 2.0 / 35 kft (-1.383 % Fn, -1.221 % Wfuel, -1.289 % W). Not chemistry: the
-/// nozzle's total pressure at design is 0.69 % above pyCycle's because the mixer sizes
-/// its core stream, not its bypass stream, at the design Mach number (the station test
-/// below), so the design throat is 0.9 % smaller and the off-design airflow low
-/// (docs/gas.md 9.7).
-const EQUILIBRIUM_BOUNDS: [f64; 3] = [0.0139, 0.0123, 0.0129];
+
+/// How the model is set up for the comparison.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Setup {
+    /// `pycycle_mixedflow.json` as it is: the mixer's core stream at its design Mach
+    /// number, monotone cubic maps (the choices that keep the envelope converging).
+    Definition,
+    /// pyCycle's own choices on top: `Mixer(designed_stream=1)` (the bypass stream at
+    /// the design Mach number, the core area matched) and its `slinear` map interpolant.
+    PyCycleParity,
+}
+
+const SETUPS: [(Setup, Chemistry); 4] = [
+    (Setup::Definition, Chemistry::Frozen),
+    (Setup::Definition, Chemistry::Equilibrium),
+    (Setup::PyCycleParity, Chemistry::Frozen),
+    (Setup::PyCycleParity, Chemistry::Equilibrium),
+];
+
+/// Largest |deviation| from the sweeps, net thrust, fuel flow, airflow, per entry of
+/// [`SETUPS`] (measured: docs/gas.md 9.7). With pyCycle's mixer sizing and map
+/// interpolant and equilibrium thermodynamics at every station the model meets pyCycle
+/// within 0.05 % everywhere. The definition as it is misses the 1 % at Mach 2.0 / 35
+/// kft by its core-sized mixer (design nozzle entry total pressure +0.69 %, throat
+/// 0.9 % small); pyCycle's sizing with the monotone cubic maps misses it at altitude
+/// 10 kft (+1.9 % Fn), where the operating point lies between map nodes and the two
+/// interpolants part.
+const SWEEP_BOUNDS: [[f64; 3]; 4] = [
+    [0.01558, 0.01996, 0.00955],
+    [0.01391, 0.01321, 0.01281],
+    [0.00384, 0.00767, 0.00593],
+    [0.00018, 0.00041, 0.00013],
+];
+
+fn engine(setup: Setup, chemistry: Chemistry) -> Turbofan {
+    let mut definition = definition();
+    definition.fuel.chemistry = chemistry;
+    if setup == Setup::PyCycleParity {
+        definition.mixer_bypass_mach = definition.mixer_core_mach.take();
+        definition.map_interpolation = MapInterpolation::Multilinear;
+    }
+    Turbofan::design(definition).unwrap()
+}
 
 const SWEEPS: [&str; 3] = ["T4_at_M0.8_35kft", "Mach_at_35kft", "altitude_at_M0.8"];
 
@@ -81,14 +119,12 @@ fn worst_deviations(engine: &Turbofan, name: &str) -> [(f64, String); 3] {
 
 #[test]
 fn turbofan_with_equilibrium_chemistry_against_the_pycycle_sweeps() {
-    let mut largest = [0.0_f64; 3];
-    for chemistry in [Chemistry::Frozen, Chemistry::Equilibrium] {
-        let mut definition = definition();
-        definition.fuel.chemistry = chemistry;
-        let engine = Turbofan::design(definition).unwrap();
-        println!("{chemistry:?}: largest deviation from pyCycle per sweep");
+    for ((setup, chemistry), bounds) in SETUPS.into_iter().zip(SWEEP_BOUNDS) {
+        let engine = engine(setup, chemistry);
+        println!("{setup:?}, {chemistry:?}: largest deviation from pyCycle per sweep");
         println!("| sweep | Fn | Wfuel | W |");
         println!("|---|---|---|---|");
+        let mut largest = [0.0_f64; 3];
         for name in SWEEPS {
             let worst = worst_deviations(&engine, name);
             let cell = |(d, at): &(f64, String)| format!("{:+.2} % ({at})", 100.0 * d);
@@ -98,37 +134,38 @@ fn turbofan_with_equilibrium_chemistry_against_the_pycycle_sweeps() {
                 cell(&worst[1]),
                 cell(&worst[2])
             );
-            if chemistry == Chemistry::Equilibrium {
-                for (largest, (d, _)) in largest.iter_mut().zip(&worst) {
-                    *largest = largest.max(d.abs());
-                }
+            for (largest, (d, _)) in largest.iter_mut().zip(&worst) {
+                *largest = largest.max(d.abs());
             }
         }
-    }
-    println!(
-        "equilibrium: largest |deviation| Fn {:.3} %, Wfuel {:.3} %, W {:.3} %",
-        100.0 * largest[0],
-        100.0 * largest[1],
-        100.0 * largest[2]
-    );
-    for (largest, bound) in largest.into_iter().zip(EQUILIBRIUM_BOUNDS) {
-        assert!(largest <= bound, "{largest} above {bound}");
+        println!(
+            "{setup:?}, {chemistry:?}: largest |deviation| Fn {:.4} %, Wfuel {:.4} %, W {:.4} %",
+            100.0 * largest[0],
+            100.0 * largest[1],
+            100.0 * largest[2]
+        );
+        for (largest, bound) in largest.into_iter().zip(bounds) {
+            assert!(
+                largest <= bound,
+                "{setup:?} {chemistry:?}: {largest} above {bound}"
+            );
+        }
     }
 }
 
-/// Largest |deviation| from pyCycle's design stations upstream of the mixer (free stream
-/// to the LPT duct and bypass duct exits), either chemistry: total pressure (HPT exit,
-/// -0.146 % frozen), total temperature (LPT exit, -0.593 % frozen: the turbines expand
-/// frozen products, pyCycle's CEA gas recombines as it expands) and mass flow (core
-/// stream, +0.867 % frozen: the bypass ratio that meets the mixer's extraction ratio 1.05
-/// with that turbine is 1.1 % lower).
-const UPSTREAM_OF_MIXER_BOUNDS: [f64; 3] = [0.0015, 0.006, 0.009];
-/// Largest |total-pressure deviation| from the mixer exit to the nozzle entry (+0.689 %
-/// frozen). The mixer sizes the core stream at its design Mach number and matches the
-/// bypass area to its static pressure; pyCycle's case (`Mixer(designed_stream=1)`) does
-/// the reverse, the bypass at the bypass duct's Mach number and the core area matched
-/// (docs/gas.md 9.7).
-const MIXER_TO_NOZZLE_PRESSURE_BOUND: f64 = 0.0069;
+/// Largest |deviation| from pyCycle's design stations per entry of [`SETUPS`]: upstream
+/// of the mixer (free stream to the LPT duct and bypass duct exits) total pressure,
+/// total temperature and mass flow; and the total pressure from the mixer exit to the
+/// nozzle entry. Frozen, the turbines expand without recombination (LPT exit Tt -0.59 %)
+/// and the bypass ratio that meets the mixer's extraction ratio is 1 % lower (core flow
+/// +1.1 %); the core-sized mixer gives the nozzle entry +0.69 % total pressure, pyCycle's
+/// sizing +0.03 %. Equilibrium at every station with pyCycle's sizing: within 0.02 %.
+const STATION_BOUNDS: [[f64; 4]; 4] = [
+    [0.00147, 0.00594, 0.00867, 0.00689],
+    [0.00015, 0.00017, 0.00244, 0.00666],
+    [0.00147, 0.00594, 0.01092, 0.00033],
+    [0.00015, 0.00017, 0.00018, 0.00003],
+];
 
 /// The design point station by station against pyCycle's
 /// (tests/data/pycycle_sweeps/design_stations.json, `scripts/pycycle_sweeps.py
@@ -150,18 +187,19 @@ fn design_point_station_by_station_against_pycycle() {
         (&data["stations"][0]["W_kg_s"], &design["W_inlet_kg_s"]),
     ] {
         let (ours, theirs) = (ours.as_f64().unwrap(), theirs.as_f64().unwrap());
-        assert!((ours / theirs - 1.0).abs() < 1e-6, "{ours} against {theirs}");
+        assert!(
+            (ours / theirs - 1.0).abs() < 1e-6,
+            "{ours} against {theirs}"
+        );
     }
-    let mut upstream = [0.0_f64; 3];
-    let mut downstream_pressure = 0.0_f64;
-    for chemistry in [Chemistry::Frozen, Chemistry::Equilibrium] {
-        let mut definition = definition();
-        definition.fuel.chemistry = chemistry;
-        let engine = Turbofan::design(definition).unwrap();
+    for ((setup, chemistry), bounds) in SETUPS.into_iter().zip(STATION_BOUNDS) {
+        let engine = engine(setup, chemistry);
         let ours = engine.sizing().design_state().stations();
-        println!("{chemistry:?}: design stations, ours / pyCycle - 1");
+        println!("{setup:?}, {chemistry:?}: design stations, ours / pyCycle - 1");
         println!("| station | pyCycle port | Pt | Tt | W |");
         println!("|---|---|---|---|---|");
+        // Upstream of the mixer Pt, Tt, W; mixer exit to nozzle entry Pt.
+        let mut worst = [0.0_f64; 4];
         for theirs in data["stations"].as_array().unwrap() {
             let name = theirs["station"].as_str().unwrap();
             let station = ours.iter().find(|s| s.station == name).unwrap();
@@ -179,23 +217,26 @@ fn design_point_station_by_station_against_pycycle() {
                 100.0 * deviations[2],
             );
             if ["6", "61", "7"].contains(&name) {
-                downstream_pressure = downstream_pressure.max(deviations[0].abs());
+                worst[3] = worst[3].max(deviations[0].abs());
             } else {
-                for (worst, d) in upstream.iter_mut().zip(deviations) {
+                for (worst, d) in worst.iter_mut().zip(deviations) {
                     *worst = worst.max(d.abs());
                 }
             }
         }
+        println!(
+            "{setup:?}, {chemistry:?}: upstream of the mixer Pt {:.4} %, Tt {:.4} %, W {:.4} %; \
+             mixer exit to nozzle entry Pt {:.4} %",
+            100.0 * worst[0],
+            100.0 * worst[1],
+            100.0 * worst[2],
+            100.0 * worst[3]
+        );
+        for (worst, bound) in worst.into_iter().zip(bounds) {
+            assert!(
+                worst <= bound,
+                "{setup:?} {chemistry:?}: {worst} above {bound}"
+            );
+        }
     }
-    println!(
-        "upstream of the mixer: Pt {:.3} %, Tt {:.3} %, W {:.3} %; mixer exit to nozzle entry: Pt {:.3} %",
-        100.0 * upstream[0],
-        100.0 * upstream[1],
-        100.0 * upstream[2],
-        100.0 * downstream_pressure
-    );
-    for (worst, bound) in upstream.into_iter().zip(UPSTREAM_OF_MIXER_BOUNDS) {
-        assert!(worst <= bound, "{worst} above {bound}");
-    }
-    assert!(downstream_pressure <= MIXER_TO_NOZZLE_PRESSURE_BOUND);
 }

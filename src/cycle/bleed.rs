@@ -59,7 +59,8 @@ impl CompressorBleed {
             + self.pressure_fraction * (exit.total_pressure() - inlet.total_pressure());
         let ht = inlet.total_enthalpy()
             + self.work_fraction * (exit.total_enthalpy() - inlet.total_enthalpy());
-        FlowStation::from_total_enthalpy(
+        FlowStation::from_total_enthalpy_in(
+            inlet.chemistry(),
             *inlet.gas(),
             self.flow_fraction * inlet.mass_flow(),
             pt,

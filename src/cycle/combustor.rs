@@ -16,8 +16,11 @@
 //! chemical equilibrium; and pyCycle's fuel enters with zero absolute enthalpy on the
 //! JANAF scale (its `MixFuel` sets the fuel enthalpy to 0), which adds minus the fuel's
 //! heat of formation to the heat release. [`Combustor::with_fuel_sensible_enthalpy`]
-//! reproduces that convention; the tests quantify both differences. Design sizes the exit area from the exit Mach number; off-design takes
-//! that area.
+//! reproduces that convention; the tests quantify both differences. With
+//! [`crate::gas::Chemistry::Equilibrium`] the burner balances absolute enthalpies of
+//! equilibrium products ([`crate::gas::burner`]) at the exit pressure, and the exit
+//! station carries equilibrium thermodynamics for the elements downstream. Design sizes
+//! the exit area from the exit Mach number; off-design takes that area.
 
 use super::duct::{apply_pressure_loss, check_pressure_loss};
 use super::sizing::{ExitArea, ExitSizing, SizedStation};
@@ -113,11 +116,14 @@ impl Combustor {
         schedule: FuelSchedule,
         sizing: ExitSizing,
     ) -> GasResult<CombustorSolution> {
+        // Burnt at the exit pressure, as pyCycle's combustor (the same for frozen
+        // products, whose enthalpy does not depend on pressure).
+        let entry = apply_pressure_loss(inlet, self.pressure_loss)?;
         let (fuel_flow, burnt) = match schedule {
             FuelSchedule::ExitTemperature(temperature) => {
                 let solution = self
                     .burner
-                    .fuel_for_exit_temperature(model, inlet, temperature)?;
+                    .fuel_for_exit_temperature(model, &entry, temperature)?;
                 (solution.fuel_flow, solution.exit)
             }
             FuelSchedule::FuelToInletFlowRatio(ratio) => {
@@ -125,11 +131,13 @@ impl Combustor {
                 let fuel_flow = ratio * inlet.mass_flow();
                 (
                     fuel_flow,
-                    self.burner.exit_for_fuel_flow(model, inlet, fuel_flow)?,
+                    self.burner.exit_for_fuel_flow(model, &entry, fuel_flow)?,
                 )
             }
         };
-        let exit = apply_pressure_loss(&burnt, self.pressure_loss)?;
+        // The burner gives the exit temperature; downstream elements carry the model's
+        // chemistry (equilibrium: the products' dissociation energy in the enthalpy).
+        let exit = burnt.in_chemistry(model.chemistry())?;
         Ok(CombustorSolution {
             exit: sizing.apply(exit)?,
             fuel_flow,

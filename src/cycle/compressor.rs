@@ -127,16 +127,15 @@ impl<const N: usize> Compressor<N> {
         )?;
         let gas = inlet.gas();
         let ln_pr = pressure_ratio.ln();
-        let ideal_temperature = gas.temperature_from_entropy_function(
-            inlet.total_entropy_function() + gas.gas_constant() * ln_pr,
-        )?;
-        let ideal_enthalpy = gas.enthalpy(ideal_temperature)?;
+        let exit_pressure = pressure_ratio * inlet.total_pressure();
+        let ideal_enthalpy = inlet.isentropic_total_enthalpy(exit_pressure)?;
         let exit_enthalpy = inlet.total_enthalpy()
             + (ideal_enthalpy - inlet.total_enthalpy()) / isentropic_efficiency;
-        let full_exit = FlowStation::from_total_enthalpy(
+        let full_exit = FlowStation::from_total_enthalpy_in(
+            inlet.chemistry(),
             *gas,
             inlet.mass_flow(),
-            pressure_ratio * inlet.total_pressure(),
+            exit_pressure,
             exit_enthalpy,
         )?;
         let mut bleeds = [full_exit; N];
@@ -147,9 +146,11 @@ impl<const N: usize> Compressor<N> {
             exit_flow -= stream.mass_flow();
             power -= stream.mass_flow() * (exit_enthalpy - stream.total_enthalpy());
         }
-        let entropy_rise = full_exit.total_entropy_function() - inlet.total_entropy_function();
+        // s0 rise (frozen), or its equivalent: the entropy rise plus R ln PR.
+        let entropy_function_rise =
+            full_exit.total_entropy()? - inlet.total_entropy()? + gas.gas_constant() * ln_pr;
         let polytropic_efficiency = if ln_pr > 0.0 {
-            gas.gas_constant() * ln_pr / entropy_rise
+            gas.gas_constant() * ln_pr / entropy_function_rise
         } else {
             isentropic_efficiency
         };

@@ -11,7 +11,9 @@
 //! ```
 //!
 //! The frozen products of the lean-combustion model are a blend of air and
-//! stoichiometric products, so the merged gas is exactly the model's gas at f.
+//! stoichiometric products, so the merged gas is exactly the model's gas at f. The
+//! merged station carries the model's chemistry; frozen and equilibrium enthalpies share
+//! one sensible scale ([`crate::gas::FlowStation`]), so streams of either merge.
 
 use crate::gas::{FlowStation, Gas, GasModel, GasResult};
 
@@ -51,13 +53,20 @@ pub fn merge(
 ) -> GasResult<FlowStation> {
     let mass_flow: f64 = streams.iter().map(FlowStation::mass_flow).sum();
     let gas = merged_gas(model, streams)?;
+    let chemistry = model.chemistry();
     if mass_flow <= 0.0 {
         let enthalpy = streams.first().map_or(0.0, FlowStation::total_enthalpy);
-        return FlowStation::from_total_enthalpy(gas, 0.0, total_pressure, enthalpy);
+        return FlowStation::from_total_enthalpy_in(chemistry, gas, 0.0, total_pressure, enthalpy);
     }
     let enthalpy_flow: f64 = streams
         .iter()
         .map(|s| s.mass_flow() * s.total_enthalpy())
         .sum();
-    FlowStation::from_total_enthalpy(gas, mass_flow, total_pressure, enthalpy_flow / mass_flow)
+    FlowStation::from_total_enthalpy_in(
+        chemistry,
+        gas,
+        mass_flow,
+        total_pressure,
+        enthalpy_flow / mass_flow,
+    )
 }

@@ -31,12 +31,18 @@
 //! are fixed, each stream's static state follows from its area, and the static-pressure
 //! mismatch `(p_core - p_bypass)/p_core` is the residual the cycle drives to zero (in
 //! pyCycle through the bypass ratio).
+//!
+//! Chemistry: the energy balance is on the streams' sensible total enthalpies, one scale
+//! for frozen and equilibrium stations; the mixed stream carries the gas model's
+//! chemistry (equilibrium: its Tt is the table's at the mixed Pt). The static states
+//! are those of each station ([`FlowStation`]: the frozen isentrope through its total
+//! state, the same as shifting equilibrium at the mixer's temperatures).
 
 use super::merge::merged_gas;
 use super::sizing::{DesignCarry, SizedStation};
 use crate::error::RangeError;
 use crate::gas::solve::illinois;
-use crate::gas::{FlowStation, Gas, GasError, GasModel, GasResult};
+use crate::gas::{FlowStation, GasError, GasModel, GasResult};
 
 /// Lowest mixed-out Mach number solved for; below it the mixed stream is at rest
 /// for all practical purposes and the impulse equation is ill-conditioned.
@@ -88,6 +94,29 @@ impl DesignCarry for MixerSolution {
 fn impulse(station: &SizedStation) -> GasResult<f64> {
     let state = station.statics()?;
     Ok(state.pressure * station.area + station.total.mass_flow() * state.velocity)
+}
+
+/// Which inlet stream a mixer's design puts at its design Mach number (pyCycle's
+/// `designed_stream`); the other stream's area is matched to its static pressure.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum MixerDesign {
+    /// The core at this Mach number (`designed_stream = 2`).
+    CoreMach(f64),
+    /// The bypass stream at this Mach number (`designed_stream = 1`, pyCycle's default).
+    BypassMach(f64),
+}
+
+/// Design by `sizing` ([`design`] or [`design_to_bypass_mach`]).
+pub fn design_with(
+    model: &GasModel,
+    core: &FlowStation,
+    bypass: &FlowStation,
+    sizing: MixerDesign,
+) -> GasResult<MixerSolution> {
+    match sizing {
+        MixerDesign::CoreMach(mach) => design(model, core, bypass, mach),
+        MixerDesign::BypassMach(mach) => design_to_bypass_mach(model, core, bypass, mach),
+    }
 }
 
 /// Design: core at `core_mach` sets the static pressure; the bypass area matches it
@@ -146,10 +175,16 @@ fn mix(model: &GasModel, core: SizedStation, bypass: SizedStation) -> GasResult<
     let enthalpy = (core.total.mass_flow() * core.total.total_enthalpy()
         + bypass.total.mass_flow() * bypass.total.total_enthalpy())
         / mass_flow;
-    let exit = mixed_out(
+    // The core's total pressure is the first estimate of the mixed one.
+    let estimate = FlowStation::from_total_enthalpy_in(
+        model.chemistry(),
         gas,
         mass_flow,
+        core.total.total_pressure(),
         enthalpy,
+    )?;
+    let exit = mixed_out(
+        &estimate,
         core.area + bypass.area,
         impulse(&core)? + impulse(&bypass)?,
     )?;
@@ -163,24 +198,22 @@ fn mix(model: &GasModel, core: SizedStation, bypass: SizedStation) -> GasResult<
     })
 }
 
-/// Uniform subsonic stream of `gas` with `mass_flow` (kg/s) and total enthalpy
-/// (J/kg) that carries `impulse` (N) through `area` (m^2).
-fn mixed_out(
-    gas: Gas,
-    mass_flow: f64,
-    total_enthalpy: f64,
-    area: f64,
-    impulse: f64,
-) -> GasResult<SizedStation> {
+/// Uniform subsonic stream of `estimate`'s gas, chemistry, mass flow and total enthalpy
+/// that carries `impulse` (N) through `area` (m^2); `estimate`'s total pressure is
+/// replaced by the mixed-out one.
+fn mixed_out(estimate: &FlowStation, area: f64, impulse: f64) -> GasResult<SizedStation> {
+    let gas = estimate.gas();
     let r = gas.gas_constant();
-    // Any total pressure: the static temperature at a Mach number does not depend on it.
-    let reference = FlowStation::from_total_enthalpy(gas, mass_flow, 1.0, total_enthalpy)?;
+    let mass_flow = estimate.mass_flow();
+    // The static temperature at a Mach number does not depend on the total pressure
+    // (frozen; equilibrium: not measurably below 1300 K, where mixers work).
     let impulse_at = |t: f64| -> GasResult<f64> {
-        let velocity = (2.0 * (total_enthalpy - gas.enthalpy(t)?)).max(0.0).sqrt();
+        gas.check_temperature("mixed-out static temperature, K", t)?;
+        let velocity = estimate.static_state_unchecked(t).velocity;
         Ok(mass_flow * (r * t / velocity + velocity))
     };
-    let sonic_temperature = reference.sonic_state()?.temperature;
-    let slow_temperature = reference.static_from_mach(MIN_MIXED_MACH)?.temperature;
+    let sonic_temperature = estimate.sonic_state()?.temperature;
+    let slow_temperature = estimate.static_from_mach(MIN_MIXED_MACH)?.temperature;
     let sonic_impulse = impulse_at(sonic_temperature)?;
     let slow_impulse = impulse_at(slow_temperature)?;
     if !(impulse >= sonic_impulse && impulse <= slow_impulse) {
@@ -198,13 +231,13 @@ fn mixed_out(
         sonic_impulse - impulse,
         slow_temperature,
         slow_impulse - impulse,
-        1e-13 * reference.total_temperature(),
+        1e-13 * estimate.total_temperature(),
     )?;
-    let velocity = (2.0 * (total_enthalpy - gas.enthalpy(temperature)?)).sqrt();
+    let velocity = estimate.static_state_unchecked(temperature).velocity;
     let static_pressure = mass_flow * r * temperature / (area * velocity);
     let total_pressure = static_pressure
-        * ((reference.total_entropy_function() - gas.entropy_function(temperature)?) / r).exp();
-    let total = reference.with_total_pressure(total_pressure)?;
+        * ((estimate.total_entropy_function() - gas.entropy_function(temperature)?) / r).exp();
+    let total = estimate.with_total_pressure(total_pressure)?;
     Ok(SizedStation {
         total,
         area,

@@ -17,8 +17,16 @@
 //!
 //! The exit gas is the merge of the main and cooling flows ([`super::merge`]). The
 //! polytropic efficiency reported is that of the main flow's expansion,
-//! `eta_poly = (s0(Tt_in) - s0(T_main,out)) / (R ln PR)`, because the entropy functions
-//! of gases of different composition do not share a reference. Flow parameter
+//! `eta_poly = 1 - (s(main out) - s(in)) / (R ln PR)` (with frozen products
+//! `(s0(Tt_in) - s0(T_main,out)) / (R ln PR)`), because the entropies of gases of
+//! different composition do not share a reference.
+//!
+//! Chemistry: each stream expands in its station's chemistry ([`FlowStation`]): frozen
+//! by s0 as above; equilibrium (the gas from an equilibrium burner, pyCycle's CEA
+//! turbine) with shifting equilibrium, `s_eq(T_id, Pt_out, f) = s_eq(Tt_in, Pt_in, f)`
+//! and `dh = h_eq(Tt_in, Pt_in) - h_eq(T_id, Pt_out)` from the equilibrium table, so the
+//! products recombine as they cool and return their dissociation energy to the shaft.
+//! The exit station carries the gas model's chemistry. Flow parameter
 //! `Wp = W_in sqrt(Tt_in)/Pt_in` (pyCycle's `Wp`, here in SI units). PR and efficiency
 //! are inputs (from the maps off-design). Design sizes the exit area from the exit Mach
 //! number; off-design takes that area.
@@ -46,17 +54,18 @@ pub struct TurbineSolution {
 }
 
 /// Ideal enthalpy drop of `stream` expanding isentropically from its total state at
-/// total pressure `from_pressure` to `to_pressure` (Pa), J/kg.
+/// total pressure `from_pressure` to `to_pressure` (Pa), J/kg, in the stream's chemistry.
 fn ideal_enthalpy_drop(
     stream: &FlowStation,
     from_pressure: f64,
     to_pressure: f64,
 ) -> GasResult<f64> {
-    let gas = stream.gas();
-    let ideal_temperature = gas.temperature_from_entropy_function(
-        stream.total_entropy_function() + gas.gas_constant() * (to_pressure / from_pressure).ln(),
-    )?;
-    Ok(stream.total_enthalpy() - gas.enthalpy(ideal_temperature)?)
+    let entry = if from_pressure == stream.total_pressure() {
+        *stream
+    } else {
+        stream.with_total_pressure(from_pressure)?
+    };
+    Ok(entry.total_enthalpy() - entry.isentropic_total_enthalpy(to_pressure)?)
 }
 
 /// Design: exit area from the exit Mach number. `model` supplies the exit gas.
@@ -135,19 +144,24 @@ fn run(
         model,
         std::iter::once(inlet).chain(cooling.iter().map(|c| &c.stream)),
     )?;
-    let exit = FlowStation::from_total_enthalpy(
+    let exit = FlowStation::from_total_enthalpy_in(
+        model.chemistry(),
         gas,
         exit_flow,
         pt_out,
         (enthalpy_flow - power) / exit_flow,
     )?;
-    let main_gas = inlet.gas();
-    let main_exit_temperature =
-        main_gas.temperature_from_enthalpy(inlet.total_enthalpy() - main_drop)?;
+    let main_exit = FlowStation::from_total_enthalpy_in(
+        inlet.chemistry(),
+        *inlet.gas(),
+        inlet.mass_flow(),
+        pt_out,
+        inlet.total_enthalpy() - main_drop,
+    )?;
     let ln_pr = pressure_ratio.ln();
     let polytropic_efficiency = if ln_pr > 0.0 {
-        (inlet.total_entropy_function() - main_gas.entropy_function(main_exit_temperature)?)
-            / (main_gas.gas_constant() * ln_pr)
+        let entropy_rise = main_exit.total_entropy()? - inlet.total_entropy()?;
+        1.0 - entropy_rise / (inlet.gas().gas_constant() * ln_pr)
     } else {
         isentropic_efficiency
     };

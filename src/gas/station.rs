@@ -14,12 +14,29 @@
 //! For a calorically perfect gas these reduce to the closed forms of NACA Report 1135;
 //! the same code serves both models (the Newton iterations then converge in one step
 //! for T(M)).
+//!
+//! A station also carries its [`Chemistry`]. Frozen: the total enthalpy is the gas's
+//! sensible h(Tt) and an isentropic change of total pressure follows s0. Equilibrium
+//! (the stations downstream of an equilibrium burner): the total enthalpy is the
+//! equilibrium sensible enthalpy h_s,eq(Tt, Pt, f), the temperature of an enthalpy is
+//! the table's HP inverse at the station's pressure, and an isentropic change is the
+//! table's SP inverse ([`super::equilibrium::sensible`]); a total-pressure change keeps
+//! the enthalpy and re-solves Tt. The static states of an equilibrium station are its
+//! frozen products' isentrope through (Tt, Pt), with the static enthalpy shifted onto
+//! the station's scale: the elements need them at Mach 0.1-0.6 and below 1300 K, where
+//! the two isentropes coincide; the nozzles expand with shifting equilibrium
+//! ([`super::Isentrope`]).
 
+use super::equilibrium::sensible;
 use super::error::{GasError, GasResult};
+use super::model::Chemistry;
 use super::solve::{newton_increasing, newton_with_exit};
 use super::thermo::Gas;
 use crate::error::RangeError;
 use serde::{Deserialize, Serialize};
+
+/// Pressure of the frozen entropy's zero in [`FlowStation::total_entropy`], Pa (1 bar).
+const REFERENCE_PRESSURE: f64 = 1e5;
 
 /// Highest Mach number accepted for a static state.
 pub const MAX_MACH: f64 = 30.0;
@@ -70,23 +87,28 @@ impl StaticState {
     }
 }
 
-/// Total state of a stream: gas (composition and model), mass flow, total pressure,
-/// total temperature and enthalpy. `Copy`; the constructors validate every field, so a
-/// `FlowStation` always holds a physical state.
+/// Total state of a stream: gas (composition and model), chemistry, mass flow, total
+/// pressure, total temperature and enthalpy. `Copy`; the constructors validate every
+/// field, so a `FlowStation` always holds a physical state.
 // Serialized with the engine's FMU state (the held turbofan exhaust); a state is only
 // restored from what this crate serialized, so the fields are those a constructor checked.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct FlowStation {
     gas: Gas,
+    chemistry: Chemistry,
     mass_flow: f64,
     total_pressure: f64,
     total_temperature: f64,
+    /// Sensible total enthalpy of the station's chemistry, J/kg.
     total_enthalpy: f64,
+    /// The frozen gas's sensible enthalpy at Tt, J/kg: the static states' isentrope.
+    frozen_total_enthalpy: f64,
     total_entropy_function: f64,
 }
 
 impl FlowStation {
-    /// Station from total temperature (K), total pressure (Pa) and mass flow (kg/s).
+    /// Station of frozen products from total temperature (K), total pressure (Pa) and
+    /// mass flow (kg/s).
     pub fn from_total_temperature(
         gas: Gas,
         mass_flow: f64,
@@ -96,17 +118,21 @@ impl FlowStation {
         RangeError::check_non_negative("mass flow, kg/s", mass_flow)?;
         RangeError::check_positive("total pressure, Pa", total_pressure)?;
         gas.check_temperature("total temperature, K", total_temperature)?;
+        let enthalpy = gas.h_unchecked(total_temperature);
         Ok(FlowStation {
             gas,
+            chemistry: Chemistry::Frozen,
             mass_flow,
             total_pressure,
             total_temperature,
-            total_enthalpy: gas.h_unchecked(total_temperature),
+            total_enthalpy: enthalpy,
+            frozen_total_enthalpy: enthalpy,
             total_entropy_function: gas.s0_unchecked(total_temperature),
         })
     }
 
-    /// Station from total sensible enthalpy (J/kg), total pressure (Pa) and mass flow (kg/s).
+    /// Station of frozen products from total sensible enthalpy (J/kg), total pressure
+    /// (Pa) and mass flow (kg/s).
     pub fn from_total_enthalpy(
         gas: Gas,
         mass_flow: f64,
@@ -115,6 +141,114 @@ impl FlowStation {
     ) -> GasResult<FlowStation> {
         let total_temperature = gas.temperature_from_enthalpy(total_enthalpy)?;
         FlowStation::from_total_temperature(gas, mass_flow, total_pressure, total_temperature)
+    }
+
+    /// Station of `chemistry` from total temperature (K), total pressure (Pa) and mass
+    /// flow (kg/s); `gas` gives the composition (fuel-air ratio) and the frozen statics.
+    pub fn from_total_temperature_in(
+        chemistry: Chemistry,
+        gas: Gas,
+        mass_flow: f64,
+        total_pressure: f64,
+        total_temperature: f64,
+    ) -> GasResult<FlowStation> {
+        FlowStation::from_total_temperature(gas, mass_flow, total_pressure, total_temperature)?
+            .in_chemistry(chemistry)
+    }
+
+    /// Station of `chemistry` from its sensible total enthalpy (J/kg, on `chemistry`'s
+    /// scale), total pressure (Pa) and mass flow (kg/s).
+    pub fn from_total_enthalpy_in(
+        chemistry: Chemistry,
+        gas: Gas,
+        mass_flow: f64,
+        total_pressure: f64,
+        total_enthalpy: f64,
+    ) -> GasResult<FlowStation> {
+        match chemistry {
+            Chemistry::Frozen => {
+                FlowStation::from_total_enthalpy(gas, mass_flow, total_pressure, total_enthalpy)
+            }
+            Chemistry::Equilibrium => {
+                RangeError::check_positive("total pressure, Pa", total_pressure)?;
+                let total_temperature = sensible::temperature_from_sensible_enthalpy(
+                    total_enthalpy,
+                    total_pressure,
+                    gas.fuel_air_ratio(),
+                )?;
+                let frozen = FlowStation::from_total_temperature(
+                    gas,
+                    mass_flow,
+                    total_pressure,
+                    total_temperature,
+                )?;
+                Ok(FlowStation {
+                    chemistry,
+                    total_enthalpy,
+                    ..frozen
+                })
+            }
+        }
+    }
+
+    /// The same total state (Tt, Pt, composition, flow) with `chemistry`: the enthalpy
+    /// re-evaluated on that chemistry's scale.
+    pub fn in_chemistry(&self, chemistry: Chemistry) -> GasResult<FlowStation> {
+        let total_enthalpy = match chemistry {
+            Chemistry::Frozen => self.frozen_total_enthalpy,
+            Chemistry::Equilibrium => sensible::sensible_enthalpy(
+                self.total_temperature,
+                self.total_pressure,
+                self.fuel_air_ratio(),
+            )?,
+        };
+        Ok(FlowStation {
+            chemistry,
+            total_enthalpy,
+            ..*self
+        })
+    }
+
+    /// Chemistry of the station's thermodynamics.
+    pub fn chemistry(&self) -> Chemistry {
+        self.chemistry
+    }
+
+    /// Sensible total enthalpy (J/kg, this station's scale) after an isentropic change
+    /// of the total state to the total pressure `pressure` (Pa): the ideal compression
+    /// or expansion of a compressor or turbine.
+    pub fn isentropic_total_enthalpy(&self, pressure: f64) -> GasResult<f64> {
+        RangeError::check_positive("total pressure, Pa", pressure)?;
+        match self.chemistry {
+            Chemistry::Frozen => {
+                let gas = &self.gas;
+                let temperature = gas.temperature_from_entropy_function(
+                    self.total_entropy_function
+                        + gas.gas_constant() * (pressure / self.total_pressure).ln(),
+                )?;
+                gas.enthalpy(temperature)
+            }
+            Chemistry::Equilibrium => sensible::isentropic_sensible_enthalpy(
+                self.total_temperature,
+                self.total_pressure,
+                self.fuel_air_ratio(),
+                pressure,
+            ),
+        }
+    }
+
+    /// Entropy of the total state, J/(kg K): frozen `s0(Tt) - R ln(Pt / 1 bar)`,
+    /// equilibrium the table's. Differences between states of one composition only.
+    pub fn total_entropy(&self) -> GasResult<f64> {
+        match self.chemistry {
+            Chemistry::Frozen => Ok(self.total_entropy_function
+                - self.gas.gas_constant() * (self.total_pressure / REFERENCE_PRESSURE).ln()),
+            Chemistry::Equilibrium => sensible::entropy(
+                self.total_temperature,
+                self.total_pressure,
+                self.fuel_air_ratio(),
+            ),
+        }
     }
 
     /// Station from a static state: static pressure (Pa), static temperature (K) and
@@ -142,13 +276,23 @@ impl FlowStation {
         Ok(FlowStation { mass_flow, ..*self })
     }
 
-    /// The same stream with another total pressure (Pa), e.g. after a pressure loss.
+    /// The same stream with another total pressure (Pa), e.g. after a pressure loss:
+    /// the same total enthalpy (equilibrium: Tt re-solved at the new pressure).
     pub fn with_total_pressure(&self, total_pressure: f64) -> GasResult<FlowStation> {
         RangeError::check_positive("total pressure, Pa", total_pressure)?;
-        Ok(FlowStation {
-            total_pressure,
-            ..*self
-        })
+        match self.chemistry {
+            Chemistry::Frozen => Ok(FlowStation {
+                total_pressure,
+                ..*self
+            }),
+            Chemistry::Equilibrium => FlowStation::from_total_enthalpy_in(
+                self.chemistry,
+                self.gas,
+                self.mass_flow,
+                total_pressure,
+                self.total_enthalpy,
+            ),
+        }
     }
 
     /// Gas of the stream.
@@ -167,11 +311,13 @@ impl FlowStation {
     pub fn total_temperature(&self) -> f64 {
         self.total_temperature
     }
-    /// Total sensible enthalpy, J/kg.
+    /// Total sensible enthalpy, J/kg, on the scale of the station's chemistry (module
+    /// notes): what energy balances conserve.
     pub fn total_enthalpy(&self) -> f64 {
         self.total_enthalpy
     }
-    /// Entropy function at the total temperature, J/(kg K).
+    /// Entropy function of the frozen gas at the total temperature, J/(kg K) (the
+    /// static states' isentrope; [`FlowStation::total_entropy`] for the chemistry's).
     pub fn total_entropy_function(&self) -> f64 {
         self.total_entropy_function
     }
@@ -186,7 +332,9 @@ impl FlowStation {
         let gas = &self.gas;
         let r = gas.gas_constant();
         let props = gas.props_unchecked(t);
-        let velocity = (2.0 * (self.total_enthalpy - props.h)).max(0.0).sqrt();
+        let velocity = (2.0 * (self.frozen_total_enthalpy - props.h))
+            .max(0.0)
+            .sqrt();
         let pressure = self.total_pressure * ((props.s0 - self.total_entropy_function) / r).exp();
         let density = pressure / (r * t);
         let sound_speed = (props.cp / (props.cp - r) * r * t).sqrt();
@@ -196,7 +344,7 @@ impl FlowStation {
             pressure,
             density,
             velocity,
-            enthalpy: props.h,
+            enthalpy: props.h + (self.total_enthalpy - self.frozen_total_enthalpy),
             mass_flux: density * velocity,
         }
     }
@@ -225,7 +373,7 @@ impl FlowStation {
             let a2 = p.cp / cv * r * t;
             let da2_dt = r * p.cp / cv - r * r * t * p.dcp_dt / (cv * cv);
             (
-                m2 * a2 - 2.0 * (self.total_enthalpy - p.h),
+                m2 * a2 - 2.0 * (self.frozen_total_enthalpy - p.h),
                 m2 * da2_dt + 2.0 * p.cp,
             )
         };

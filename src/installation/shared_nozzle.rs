@@ -169,7 +169,13 @@ impl SharedNozzle {
             if let (Some(stream), Some(state)) = (stream, state) {
                 let flow = stream.station.mass_flow();
                 mass_flow += flow;
-                enthalpy_flow += flow * stream.station.total_enthalpy();
+                // Mixed on frozen products (an equilibrium turbofan exhaust's enthalpy
+                // holds its dissociation energy, which the frozen mixed station cannot).
+                enthalpy_flow += flow
+                    * stream
+                        .station
+                        .in_chemistry(Chemistry::Frozen)?
+                        .total_enthalpy();
                 momentum_flow += flow * state.velocity;
                 inflow_area += state.flow_area(flow)?;
             }

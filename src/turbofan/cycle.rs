@@ -25,7 +25,7 @@ use crate::cycle::combustor::{Combustor, CombustorSolution, FuelSchedule};
 use crate::cycle::compressor::{Compressor, CompressorSolution};
 use crate::cycle::duct::Duct;
 use crate::cycle::inlet::{FreeStream, RamRecoveryInlet, RamRecoveryInletSolution};
-use crate::cycle::mixer::{self, MixerSolution};
+use crate::cycle::mixer::{self, MixerDesign, MixerSolution};
 use crate::cycle::nozzle::{self, ExhaustSolution};
 use crate::cycle::shaft::{Shaft, ShaftBalance};
 use crate::cycle::sizing::DesignCarry;
@@ -276,7 +276,7 @@ pub(crate) struct Elements {
     lpt_cooling_entry: f64,
     lpt_duct: Element<Duct>,
     bypass_duct: Element<Duct>,
-    mixer: Element<(), f64>,
+    mixer: Element<(), MixerDesign>,
     mixer_duct: Element<Duct>,
     afterburner: Element<Afterburner>,
     gross_thrust_coefficient: f64,
@@ -334,7 +334,7 @@ impl Elements {
             lpt_cooling_entry: b.lpt_cooling_entry_pressure_fraction,
             lpt_duct: duct(&ducts.lpt_duct)?,
             bypass_duct: duct(&ducts.bypass_duct)?,
-            mixer: element((), d.mixer_bypass_mach),
+            mixer: element((), d.mixer_design()?),
             mixer_duct: duct(&ducts.mixer_duct)?,
             afterburner: element(
                 Afterburner::new(
@@ -438,7 +438,7 @@ impl Elements {
         let mixer = self.mixer.run(
             mode,
             |d| &d.mixer,
-            |_, mach| mixer::design_to_bypass_mach(model, core, bypass, mach),
+            |_, sizing| mixer::design_with(model, core, bypass, sizing),
             |_, areas| mixer::off_design(model, core, bypass, &areas),
         )?;
         let mixer_duct = self

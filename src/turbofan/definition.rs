@@ -17,6 +17,7 @@ use super::error::TurbofanError;
 use super::map::Interpolation;
 use super::unknowns::SpoolPair;
 use super::variable_geometry::VariableGeometry;
+use crate::cycle::mixer::MixerDesign;
 use crate::gas::Chemistry;
 
 /// How an altitude is measured.
@@ -333,9 +334,15 @@ pub struct EngineDefinition {
     pub hpt: TurbineDefinition,
     /// Low-pressure turbine.
     pub lpt: TurbineDefinition,
-    /// Design Mach number of the mixer's bypass inlet (pyCycle: the bypass duct exit);
-    /// the core inlet is sized to the bypass stream's static pressure there.
-    pub mixer_bypass_mach: f64,
+    /// Design Mach number of the mixer's core inlet; the bypass area is matched to the
+    /// core's static pressure (pyCycle `Mixer(designed_stream=2)`). Give this or
+    /// `mixer_bypass_mach`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mixer_core_mach: Option<f64>,
+    /// Design Mach number of the mixer's bypass inlet; the core area is matched to the
+    /// bypass stream's static pressure (pyCycle's default, `designed_stream=1`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mixer_bypass_mach: Option<f64>,
     /// Afterburner.
     pub afterburner: BurnerDefinition,
     /// Exhaust nozzle.
@@ -369,6 +376,17 @@ impl EngineDefinition {
             source,
         })?;
         EngineDefinition::from_json_str(&json)
+    }
+
+    /// The mixer's design law: `mixer_core_mach` or `mixer_bypass_mach`, exactly one.
+    pub fn mixer_design(&self) -> Result<MixerDesign, TurbofanError> {
+        match (self.mixer_core_mach, self.mixer_bypass_mach) {
+            (Some(mach), None) => Ok(MixerDesign::CoreMach(mach)),
+            (None, Some(mach)) => Ok(MixerDesign::BypassMach(mach)),
+            _ => Err(TurbofanError::MissingDesignValue {
+                quantity: "exactly one of mixer_core_mach and mixer_bypass_mach",
+            }),
+        }
     }
 
     /// The design main-burner exit temperature, K.

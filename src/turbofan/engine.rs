@@ -516,10 +516,21 @@ impl Turbofan {
                 ..NewtonOptions::default()
             })
             .map_err(|e| TurbofanError::from_solve("design balance setup", e))?;
+        // The turbines expand the core to about the bypass stream's pressure (the fan's
+        // ratio) times the extraction ratio: a start the bypass-sized mixer can match.
+        let core_to_bypass = match definition.bypass_sizing {
+            BypassSizing::MixerExtractionRatio(ratio) => ratio,
+            BypassSizing::BypassRatio(_) => 1.0,
+        };
+        let turbines_ratio =
+            definition.lpc.pressure_ratio * definition.hpc.pressure_ratio / core_to_bypass;
         let mut unknowns = DesignUnknowns {
             airflow: airflow_guess,
             bypass_ratio: bypass_guess,
-            turbine_pressure_ratios: TurbineSet { hpt: 2.0, lpt: 4.0 },
+            turbine_pressure_ratios: TurbineSet {
+                hpt: 2.0,
+                lpt: (turbines_ratio / 2.0).clamp(1.1, 30.0),
+            },
         }
         .to_vector();
         let run = |x: &DesignUnknowns<f64>| -> TurbofanResult<CycleState> {

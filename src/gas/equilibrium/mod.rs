@@ -23,12 +23,14 @@
 //! allocation-free: all arrays are fixed-size.
 //!
 //! [`table`] tabulates the equilibrium properties over temperature, pressure and
-//! fuel-air ratio for the hot path, with a tested error bound.
+//! fuel-air ratio for the hot path, with a tested error bound; [`sensible`] puts them on
+//! the frozen model's sensible-enthalpy scale for the flow stations.
 
 pub mod data;
 mod gibbs;
 pub mod isentrope;
 pub mod reactants;
+pub(crate) mod sensible;
 pub mod species;
 mod state;
 pub mod table;
