@@ -16,7 +16,7 @@ use tbcc::cycle::compressor::Compressor;
 use tbcc::cycle::duct::Duct;
 use tbcc::cycle::inlet::{FreeStream, RamRecoveryInlet};
 use tbcc::cycle::{mixer, nozzle, splitter, turbine};
-use tbcc::gas::{FlowStation, GasModel, NozzleRegime};
+use tbcc::gas::{Chemistry, FlowStation, GasModel, NozzleRegime};
 
 const RANKINE: f64 = 5.0 / 9.0;
 const PSI: f64 = 6_894.757_293_168_361;
@@ -47,6 +47,10 @@ const HPT_PR: f64 = 2.043026558944923;
 const LPT_PR: f64 = 4.098132508994927;
 const COOL1_FRAC_W: f64 = 0.050708;
 const COOL3_FRAC_W: f64 = 0.067214;
+
+/// Largest |deviation| with equilibrium chemistry: burner FAR, HPT power, LPT power,
+/// mixed Tt, afterburner FAR.
+const EQUILIBRIUM_BOUNDS: [f64; 5] = [3.4e-4, 2.7e-5, 3.0e-5, 2.1e-5, 3.7e-4];
 
 fn model() -> GasModel {
     GasModel::thermally_perfect_jet_a()
@@ -366,6 +370,96 @@ fn afterburner_fuel_air_ratio() {
         lit.fuel_flow / LBM,
         WFUEL_AB_LBM,
         1.5e-2,
+    );
+}
+
+/// The burner, turbine, mixer and afterburner tests above with equilibrium chemistry
+/// (pyCycle's fuel convention; every station from the burner on at equilibrium, as
+/// pyCycle's CEA). Measured: burner FAR -0.034 %, HPT power +0.0026 %, LPT power
+/// +0.0029 %, mixed Tt +0.0020 %, afterburner FAR -0.036 % (frozen: -1.0, -0.17, -0.46,
+/// -0.38, -1.24 %).
+#[test]
+fn equilibrium_burner_turbines_mixer_and_afterburner() {
+    let model = pycycle_fuel_model().with_chemistry(Chemistry::Equilibrium);
+    let (inlet, cool3) = burner_inlet();
+    let burner = Combustor::new(1.0, 0.054)
+        .unwrap()
+        .with_fuel_sensible_enthalpy(PYCYCLE_FUEL_SENSIBLE_ENTHALPY)
+        .unwrap();
+    let schedule = FuelSchedule::ExitTemperature(T4_R * RANKINE);
+    let burnt = burner.design(&model, &inlet, schedule, 0.1025).unwrap();
+    check(
+        "burner FAR, equilibrium",
+        burnt.fuel_to_inlet_flow_ratio,
+        FAR_CORE,
+        EQUILIBRIUM_BOUNDS[0],
+    );
+    let station4 = FlowStation::from_total_temperature_in(
+        Chemistry::Equilibrium,
+        model.gas(FAR_CORE).unwrap(),
+        inlet.mass_flow() * (1.0 + FAR_CORE),
+        PT3_PSIA * (1.0 - 0.054) * PSI,
+        T4_R * RANKINE,
+    )
+    .unwrap();
+    let cool3 = CoolingInflow::new(cool3, 1.0).unwrap();
+    let hpt = turbine::design(&model, &station4, &[cool3], HPT_PR, 0.8888, 0.365).unwrap();
+    check(
+        "hpt power, equilibrium",
+        hpt.power / HORSEPOWER,
+        2711.063787075952,
+        EQUILIBRIUM_BOUNDS[1],
+    );
+    let hpt_duct = Duct::new(0.0051)
+        .unwrap()
+        .design(&hpt.exit.total, 0.3063)
+        .unwrap();
+    let cool1 = CoolingInflow::new(compression_chain().hpc.bleeds[0], 1.0).unwrap();
+    let lpt = turbine::design(&model, &hpt_duct.total, &[cool1], LPT_PR, 0.8996, 0.4127).unwrap();
+    check(
+        "lpt power, equilibrium",
+        lpt.power / HORSEPOWER,
+        4469.411219155691,
+        EQUILIBRIUM_BOUNDS[2],
+    );
+    let lpt_duct = Duct::new(0.0107)
+        .unwrap()
+        .design(&lpt.exit.total, 0.4463)
+        .unwrap();
+    let bypass = compression_chain().bypass;
+    let mixed = mixer::design_to_bypass_mach(&model, &lpt_duct.total, &bypass, 0.4463).unwrap();
+    check(
+        "Tt mixer, equilibrium",
+        mixed.exit.total.total_temperature() / RANKINE,
+        TT_MIXER_R,
+        EQUILIBRIUM_BOUNDS[3],
+    );
+    let far_in = WFUEL_BURNER_LBM / W_INLET_LBM;
+    let ab_inlet = FlowStation::from_total_temperature_in(
+        Chemistry::Equilibrium,
+        model.gas(far_in).unwrap(),
+        (W_INLET_LBM + WFUEL_BURNER_LBM) * LBM,
+        17.0 * PSI,
+        TT_MIXER_R * RANKINE,
+    )
+    .unwrap();
+    let mixer_duct = Duct::new(0.0107)
+        .unwrap()
+        .design(&ab_inlet, 0.4463)
+        .unwrap();
+    let afterburner = Afterburner::new(1.0, 0.054)
+        .unwrap()
+        .with_fuel_sensible_enthalpy(PYCYCLE_FUEL_SENSIBLE_ENTHALPY)
+        .unwrap();
+    let reheat = Reheat::Lit(FuelSchedule::ExitTemperature(T_AB_R * RANKINE));
+    let lit = afterburner
+        .design(&model, &mixer_duct.total, reheat, 0.1025)
+        .unwrap();
+    check(
+        "afterburner FAR, equilibrium",
+        lit.fuel_to_inlet_flow_ratio,
+        FAR_AB,
+        EQUILIBRIUM_BOUNDS[4],
     );
 }
 

@@ -34,8 +34,10 @@
 //! equilibrium data, 43.35 MJ/kg (the frozen fuel's LHV only prices the unburnt part
 //! 1 - eta). The fuel-air ratio for a target exit temperature is found by regula falsi
 //! (Illinois) on f2 between f1 and stoichiometric; the exit temperature for a given fuel
-//! flow is the table's HP inverse. The exit station carries the frozen gas of f2 at that
-//! temperature for the elements downstream.
+//! flow is the table's HP inverse. The exit station returned is the frozen gas of f2 at
+//! that temperature (the ramjet's Rayleigh line works on it); the turbofan's combustor
+//! puts it on equilibrium thermodynamics ([`FlowStation::in_chemistry`]) for the elements
+//! downstream.
 
 use super::equilibrium::{shared_table, EquilibriumFuel, EquilibriumTable};
 use super::error::{GasError, GasResult};

@@ -15,8 +15,8 @@
 //! Aviation Fuel Properties* (CRC Report 635, 2004; ASTM D1655 requires at least
 //! 42.8 MJ/kg).
 //!
-//! [`Chemistry`] selects the burners' chemistry: these frozen products (the default) or
-//! chemical equilibrium at the burner exit ([`super::burner`]).
+//! [`Chemistry`] selects the chemistry: these frozen products (the default) or chemical
+//! equilibrium from the burners on ([`super::burner`], [`super::FlowStation`]).
 
 use super::error::{GasError, GasResult};
 use super::species::{dry_air_mole_fractions, CARBON_MOLAR_MASS, HYDROGEN_MOLAR_MASS};
@@ -32,13 +32,16 @@ pub enum Chemistry {
     /// fuel's lower heating value: fast, and the default.
     #[default]
     Frozen,
-    /// Chemical equilibrium (`gas::equilibrium`, NASA CEA's method, tabulated) in the
-    /// burners and the nozzles. Each burner's exit temperature is that of the equilibrium
-    /// products, with the heat release from the absolute enthalpies of air, fuel
-    /// (Jet-A(g) of the NASA Glenn data, 43.35 MJ/kg) and products ([`super::burner`]);
-    /// the turbofan, ramjet and shared nozzles expand with shifting equilibrium from
-    /// their total state ([`super::expansion`], [`super::nozzle`]). Turbines, mixer and
-    /// ducts still work on the frozen products of the equilibrium exit temperature.
+    /// Chemical equilibrium (`gas::equilibrium`, NASA CEA's method, tabulated). Each
+    /// burner's exit temperature is that of the equilibrium products, with the heat
+    /// release from the absolute enthalpies of air, fuel (Jet-A(g) of the NASA Glenn
+    /// data, 43.35 MJ/kg) and products ([`super::burner`]); in the turbofan every station
+    /// from the burner on carries equilibrium thermodynamics ([`super::FlowStation`]:
+    /// turbines expand with shifting equilibrium, the mixer and ducts balance equilibrium
+    /// enthalpies); the turbofan, ramjet and shared nozzles expand with shifting
+    /// equilibrium from their total state ([`super::nozzle`]). The ramjet's Rayleigh heat
+    /// addition and the shared nozzle's mixing still work on the frozen products of the
+    /// equilibrium temperature.
     Equilibrium,
 }
 
@@ -179,12 +182,12 @@ impl GasModel {
         }
     }
 
-    /// The same working fluid with its burners on `chemistry`.
+    /// The same working fluid with `chemistry`.
     pub fn with_chemistry(self, chemistry: Chemistry) -> GasModel {
         GasModel { chemistry, ..self }
     }
 
-    /// The chemistry of the burners.
+    /// The chemistry of the burners and of the stations downstream of them.
     pub fn chemistry(&self) -> Chemistry {
         self.chemistry
     }
