@@ -277,6 +277,35 @@ fn burner_fuel_air_ratio_for_t4() {
     );
 }
 
+/// HPT with `cool3` at its inlet and LPT with cool1 (this crate's HPC) at its inlet,
+/// both frac_P = 1, at pyCycle's pressure ratios and efficiencies, with their ducts, and
+/// the mixer sized as pyCycle's (bypass stream of this crate's fan at its duct Mach).
+fn hot_section(
+    model: &GasModel,
+    station4: &FlowStation,
+    cool3: FlowStation,
+) -> (
+    turbine::TurbineSolution,
+    turbine::TurbineSolution,
+    mixer::MixerSolution,
+) {
+    let cool3 = CoolingInflow::new(cool3, 1.0).unwrap();
+    let hpt = turbine::design(model, station4, &[cool3], HPT_PR, 0.8888, 0.365).unwrap();
+    let hpt_duct = Duct::new(0.0051)
+        .unwrap()
+        .design(&hpt.exit.total, 0.3063)
+        .unwrap();
+    let cool1 = CoolingInflow::new(compression_chain().hpc.bleeds[0], 1.0).unwrap();
+    let lpt = turbine::design(model, &hpt_duct.total, &[cool1], LPT_PR, 0.8996, 0.4127).unwrap();
+    let lpt_duct = Duct::new(0.0107)
+        .unwrap()
+        .design(&lpt.exit.total, 0.4463)
+        .unwrap();
+    let bypass = compression_chain().bypass;
+    let mixed = mixer::design_to_bypass_mach(model, &lpt_duct.total, &bypass, 0.4463).unwrap();
+    (hpt, lpt, mixed)
+}
+
 /// HPT at pyCycle's T4, FAR and PR with cool3 at the HPT inlet; LPT behind it with
 /// cool1 (from this crate's HPC) at the LPT inlet, both frac_P = 1; then the mixer
 /// design with the bypass stream of this crate's fan. Measured: HPT power -0.17 %,
@@ -294,32 +323,19 @@ fn turbine_powers_with_cooling() {
         T4_R * RANKINE,
     )
     .unwrap();
-    let cool3 = CoolingInflow::new(cool3, 1.0).unwrap();
-    let hpt = turbine::design(&model, &station4, &[cool3], HPT_PR, 0.8888, 0.365).unwrap();
+    let (hpt, lpt, mixed) = hot_section(&model, &station4, cool3);
     check(
         "hpt power",
         hpt.power / HORSEPOWER,
         2711.063787075952,
         1.5e-2,
     );
-    let hpt_duct = Duct::new(0.0051)
-        .unwrap()
-        .design(&hpt.exit.total, 0.3063)
-        .unwrap();
-    let cool1 = CoolingInflow::new(compression_chain().hpc.bleeds[0], 1.0).unwrap();
-    let lpt = turbine::design(&model, &hpt_duct.total, &[cool1], LPT_PR, 0.8996, 0.4127).unwrap();
     check(
         "lpt power",
         lpt.power / HORSEPOWER,
         4469.411219155691,
         1.5e-2,
     );
-    let lpt_duct = Duct::new(0.0107)
-        .unwrap()
-        .design(&lpt.exit.total, 0.4463)
-        .unwrap();
-    let bypass = compression_chain().bypass;
-    let mixed = mixer::design_to_bypass_mach(&model, &lpt_duct.total, &bypass, 0.4463).unwrap();
     check("mixer ER", mixed.extraction_ratio, 1.05, 1e-9);
     check(
         "Tt mixer",
@@ -402,32 +418,19 @@ fn equilibrium_burner_turbines_mixer_and_afterburner() {
         T4_R * RANKINE,
     )
     .unwrap();
-    let cool3 = CoolingInflow::new(cool3, 1.0).unwrap();
-    let hpt = turbine::design(&model, &station4, &[cool3], HPT_PR, 0.8888, 0.365).unwrap();
+    let (hpt, lpt, mixed) = hot_section(&model, &station4, cool3);
     check(
         "hpt power, equilibrium",
         hpt.power / HORSEPOWER,
         2711.063787075952,
         EQUILIBRIUM_BOUNDS[1],
     );
-    let hpt_duct = Duct::new(0.0051)
-        .unwrap()
-        .design(&hpt.exit.total, 0.3063)
-        .unwrap();
-    let cool1 = CoolingInflow::new(compression_chain().hpc.bleeds[0], 1.0).unwrap();
-    let lpt = turbine::design(&model, &hpt_duct.total, &[cool1], LPT_PR, 0.8996, 0.4127).unwrap();
     check(
         "lpt power, equilibrium",
         lpt.power / HORSEPOWER,
         4469.411219155691,
         EQUILIBRIUM_BOUNDS[2],
     );
-    let lpt_duct = Duct::new(0.0107)
-        .unwrap()
-        .design(&lpt.exit.total, 0.4463)
-        .unwrap();
-    let bypass = compression_chain().bypass;
-    let mixed = mixer::design_to_bypass_mach(&model, &lpt_duct.total, &bypass, 0.4463).unwrap();
     check(
         "Tt mixer, equilibrium",
         mixed.exit.total.total_temperature() / RANKINE,
