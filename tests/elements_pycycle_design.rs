@@ -11,7 +11,7 @@
 
 use tbcc::cycle::afterburner::{Afterburner, Reheat};
 use tbcc::cycle::bleed::{BleedOut, CompressorBleed, CoolingInflow};
-use tbcc::cycle::combustor::{Combustor, FuelSchedule};
+use tbcc::cycle::combustor::{Combustor, CombustorSolution, FuelSchedule};
 use tbcc::cycle::compressor::Compressor;
 use tbcc::cycle::duct::Duct;
 use tbcc::cycle::inlet::{FreeStream, RamRecoveryInlet};
@@ -351,15 +351,13 @@ fn turbine_powers_with_cooling() {
     );
 }
 
-/// Afterburner from pyCycle's mixed state (Tt, flow, core fuel) to 3400 R, with
-/// pyCycle's fuel convention (see the burner test). Measured deviation: -1.24 %, more
-/// than in the main burner as dissociation grows at 1889 K and 1.1 bar.
-#[test]
-fn afterburner_fuel_air_ratio() {
-    let model = pycycle_fuel_model();
+/// The afterburner (pyCycle's fuel convention) from pyCycle's mixed state (Tt, flow,
+/// core fuel) to 3400 R, in `model`'s chemistry. The mixer exit pressure is not
+/// published; the fuel balance hardly depends on it.
+fn afterburner_at_mixer_exit(model: &GasModel) -> CombustorSolution {
     let far_in = WFUEL_BURNER_LBM / W_INLET_LBM;
-    // The mixer exit pressure is not published; the fuel balance does not depend on it.
-    let inlet = FlowStation::from_total_temperature(
+    let inlet = FlowStation::from_total_temperature_in(
+        model.chemistry(),
         model.gas(far_in).unwrap(),
         (W_INLET_LBM + WFUEL_BURNER_LBM) * LBM,
         17.0 * PSI,
@@ -372,9 +370,17 @@ fn afterburner_fuel_air_ratio() {
         .with_fuel_sensible_enthalpy(PYCYCLE_FUEL_SENSIBLE_ENTHALPY)
         .unwrap();
     let reheat = Reheat::Lit(FuelSchedule::ExitTemperature(T_AB_R * RANKINE));
-    let lit = afterburner
-        .design(&model, &mixer_duct.total, reheat, 0.1025)
-        .unwrap();
+    afterburner
+        .design(model, &mixer_duct.total, reheat, 0.1025)
+        .unwrap()
+}
+
+/// Afterburner from pyCycle's mixed state (Tt, flow, core fuel) to 3400 R, with
+/// pyCycle's fuel convention (see the burner test). Measured deviation: -1.24 %, more
+/// than in the main burner as dissociation grows at 1889 K and 1.1 bar.
+#[test]
+fn afterburner_fuel_air_ratio() {
+    let lit = afterburner_at_mixer_exit(&pycycle_fuel_model());
     check(
         "afterburner FAR",
         lit.fuel_to_inlet_flow_ratio,
@@ -437,27 +443,7 @@ fn equilibrium_burner_turbines_mixer_and_afterburner() {
         TT_MIXER_R,
         EQUILIBRIUM_BOUNDS[3],
     );
-    let far_in = WFUEL_BURNER_LBM / W_INLET_LBM;
-    let ab_inlet = FlowStation::from_total_temperature_in(
-        Chemistry::Equilibrium,
-        model.gas(far_in).unwrap(),
-        (W_INLET_LBM + WFUEL_BURNER_LBM) * LBM,
-        17.0 * PSI,
-        TT_MIXER_R * RANKINE,
-    )
-    .unwrap();
-    let mixer_duct = Duct::new(0.0107)
-        .unwrap()
-        .design(&ab_inlet, 0.4463)
-        .unwrap();
-    let afterburner = Afterburner::new(1.0, 0.054)
-        .unwrap()
-        .with_fuel_sensible_enthalpy(PYCYCLE_FUEL_SENSIBLE_ENTHALPY)
-        .unwrap();
-    let reheat = Reheat::Lit(FuelSchedule::ExitTemperature(T_AB_R * RANKINE));
-    let lit = afterburner
-        .design(&model, &mixer_duct.total, reheat, 0.1025)
-        .unwrap();
+    let lit = afterburner_at_mixer_exit(&model);
     check(
         "afterburner FAR, equilibrium",
         lit.fuel_to_inlet_flow_ratio,
