@@ -53,6 +53,8 @@ FLOW_PATH = [
     ("bypass_duct", "splitter.Fl_O2"), ("mixer_duct", "mixer.Fl_O"),
     ("afterburner", "mixer_duct.Fl_O"), ("mixed_nozz", "afterburner.Fl_O"),
 ]
+# The published case's maps; another definition names its own in inputs["map_names"].
+MAP_NAMES = {"fan": "AXI5", "lpc": "LPCMap", "hpc": "HPCMap", "hpt": "HPTMap", "lpt": "LPTMap"}
 # Areas sized at design and fixed off design.
 SIZED_AREAS = ["inlet", "fan", "splitter_core_duct", "lpc", "lpc_duct", "hpc", "bld3",
                "burner", "hpt", "hpt_duct", "lpt", "lpt_duct", "bypass_duct", "mixer",
@@ -60,8 +62,17 @@ SIZED_AREAS = ["inlet", "fan", "splitter_core_duct", "lpc", "lpc_duct", "hpc", "
 
 
 def build(inputs):
+    """The DESIGN + OD problem of `inputs` (the reference's design_inputs format). Optional
+    keys for other definitions: "map_names" (as MAP_NAMES), "W_design_lbm_s" (design sized
+    by airflow instead of Fn_target_lbf), "W_max_lbm_s" (the off-design airflow balance's
+    upper bound, 200 by default), T_afterburner_target_R None (afterburner unlit, FAR 0)."""
     import openmdao.api as om
     import pycycle.api as pyc
+
+    maps = {machine: getattr(pyc, name)
+            for machine, name in {**MAP_NAMES, **inputs.get("map_names", {})}.items()}
+    afterburner_lit = inputs["T_afterburner_target_R"] is not None
+    sized_by_airflow = "W_design_lbm_s" in inputs
 
     class Engine(pyc.Cycle):
         def setup(self):
@@ -75,16 +86,16 @@ def build(inputs):
             elements = {
                 "fc": (pyc.FlightConditions(), None),
                 "inlet": (pyc.Inlet(), None),
-                "fan": (pyc.Compressor(map_data=pyc.AXI5, map_extrap=True), lp),
+                "fan": (pyc.Compressor(map_data=maps["fan"], map_extrap=True), lp),
                 "splitter": (pyc.Splitter(), None),
-                "lpc": (pyc.Compressor(map_data=pyc.LPCMap, map_extrap=True), lp),
-                "hpc": (pyc.Compressor(map_data=pyc.HPCMap, bleed_names=["cool1"],
+                "lpc": (pyc.Compressor(map_data=maps["lpc"], map_extrap=True), lp),
+                "hpc": (pyc.Compressor(map_data=maps["hpc"], bleed_names=["cool1"],
                                        map_extrap=True), hp),
                 "bld3": (pyc.BleedOut(bleed_names=["cool3"]), None),
                 "burner": (pyc.Combustor(fuel_type=fuel), None),
-                "hpt": (pyc.Turbine(map_data=pyc.HPTMap, bleed_names=["cool3"],
+                "hpt": (pyc.Turbine(map_data=maps["hpt"], bleed_names=["cool3"],
                                     map_extrap=True), hp),
-                "lpt": (pyc.Turbine(map_data=pyc.LPTMap, bleed_names=["cool1"],
+                "lpt": (pyc.Turbine(map_data=maps["lpt"], bleed_names=["cool1"],
                                     map_extrap=True), lp),
                 "mixer": (pyc.Mixer(designed_stream=1), None),
                 "afterburner": (pyc.Combustor(fuel_type=fuel), None),
@@ -131,19 +142,22 @@ def build(inputs):
                 if rhs:
                     self.connect(rhs, f"balance.rhs:{name}")
 
-            for burner, name in [("burner", "FAR_core"), ("afterburner", "FAR_ab")]:
+            burners = [("burner", "FAR_core")] + ([("afterburner", "FAR_ab")] if afterburner_lit else [])
+            for burner, name in burners:
                 close(name, f"{burner}.Fl_I:FAR", f"{burner}.Fl_O:tot:T", eq_units="degR",
                       lower=1e-4, val=0.017, **({} if design else {"upper": 0.06}))
             if design:
-                close("W", "fc.W", "perf.Fn", lower=1e-3, upper=200.0, units="lbm/s",
-                      eq_units="lbf")
+                if not sized_by_airflow:
+                    close("W", "fc.W", "perf.Fn", lower=1e-3, upper=200.0, units="lbm/s",
+                          eq_units="lbf")
                 close("BPR", "splitter.BPR", "mixer.ER", eq_units=None, lower=0.25, val=5.0)
                 for shaft, turbine in [("lp_shaft", "lpt"), ("hp_shaft", "hpt")]:
                     close(f"{turbine}_PR", f"{turbine}.PR", f"{shaft}.pwr_in",
                           f"{shaft}.pwr_out", val=1.5, lower=1.001, upper=8, eq_units="hp",
                           use_mult=True, mult_val=-1)
             else:
-                close("W", "fc.W", "mixed_nozz.Throat:stat:area", lower=1e-3, upper=200.0,
+                close("W", "fc.W", "mixed_nozz.Throat:stat:area", lower=1e-3,
+                      upper=inputs.get("W_max_lbm_s", 200.0),
                       units="lbm/s", eq_units="inch**2")
                 close("BPR", "splitter.BPR", "mixer.Fl_I1_calc:stat:P",
                       "bypass_duct.Fl_O:stat:P", lower=0.25, upper=5.0, eq_units="psi")
@@ -167,7 +181,10 @@ def build(inputs):
                 self.set_input_defaults(f"DESIGN.{element}" + ("" if "." in element else ".MN"), mach)
             self.set_input_defaults("DESIGN.LP_Nmech", inputs["LP_Nmech_design_rpm"], units="rpm")
             self.set_input_defaults("DESIGN.HP_Nmech", inputs["HP_Nmech_design_rpm"], units="rpm")
-            self.pyc_add_cycle_param("balance.rhs:FAR_ab", inputs["T_afterburner_target_R"], units="degR")
+            if afterburner_lit:
+                self.pyc_add_cycle_param("balance.rhs:FAR_ab", inputs["T_afterburner_target_R"], units="degR")
+            else:
+                self.pyc_add_cycle_param("afterburner.Fl_I:FAR", 0.0)
             self.pyc_add_cycle_param("hp_shaft.HPX", inputs["HPX_hp"], units="hp")
             self.pyc_add_cycle_param("inlet.ram_recovery", inputs["inlet_ram_recovery"])
             for element, loss in inputs["dPqP"].items():
@@ -210,7 +227,10 @@ def build(inputs):
     problem.set_val("DESIGN.lpt.eff", inputs["lpt_eff"])
     problem.set_val("DESIGN.fc.alt", inputs["alt_ft"], units="ft")
     problem.set_val("DESIGN.fc.MN", inputs["MN"])
-    problem.set_val("DESIGN.balance.rhs:W", inputs["Fn_target_lbf"], units="lbf")
+    if sized_by_airflow:
+        problem.set_val("DESIGN.fc.W", inputs["W_design_lbm_s"], units="lbm/s")
+    else:
+        problem.set_val("DESIGN.balance.rhs:W", inputs["Fn_target_lbf"], units="lbf")
     problem.set_val("DESIGN.balance.rhs:FAR_core", inputs["T4_target_R"], units="degR")
     return problem
 
@@ -230,7 +250,10 @@ def initial_guess(problem):
                             "fan.map.RlineMap": 2.0, "lpc.map.RlineMap": 2.0,
                             "hpc.map.RlineMap": 2.0})
         for name, value in guesses.items():
-            problem[f"{point}.{name}"] = value
+            try:
+                problem[f"{point}.{name}"] = value
+            except KeyError:  # a balance this configuration does not have
+                pass
 
 
 def results(problem, point):

@@ -1,0 +1,203 @@
+#!/usr/bin/env python3
+"""Makes tests/data/pycycle_highmach/{design,mach_50kPa}.json: NASA pyCycle running the
+high-Mach TBCC turbofan resources/engines/tbcc_turbofan.json (issue 12, part 3).
+
+The cycle is pyCycle's mixed-flow turbofan as scripts/pycycle_reference.py builds it (same
+elements, bleeds, ducts, CEA Jet-A(g) chemistry), given the definition's numbers as read
+from the JSON: maps (FanMap, NCP01, HPCMap, HPTMap, LPTMap), pressure ratios, efficiencies,
+Mach numbers, losses, spool speeds, HPX, mixer extraction ratio, nozzle Cfg; the design is
+sized by the definition's airflow (100 kg/s) at its design flight (Mach 2.5, 15370 m
+geometric = the geopotential altitude pyCycle takes) and Tt4 1800 K, afterburner unlit.
+
+Off design: a Mach sweep along the 50 kPa constant dynamic-pressure path (standard day,
+q0 = 0.7 p M^2, sea level where the path would be below it) at the design Tt4, in 0.1 Mach
+continuation steps from the design point up to Mach 3.6 and down to 0.5, each direction on a
+freshly built problem. A point counts as converged when the off-design residual norm is below
+1e-6; the first point that does not converge ends its direction (pyCycle does not recover
+from a failed Newton) and is recorded with "converged": false -- that is where pyCycle stops.
+
+    python3 scripts/pycycle_highmach.py [up|down|design ...]   (all by default; 20-120 s per
+                                                                point on the shared machine)
+"""
+
+import json
+import math
+import sys
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import pycycle_reference as reference  # noqa: E402
+import pycycle_sweeps as sweeps  # noqa: E402
+
+DEFINITION = reference.ROOT / "resources" / "engines" / "tbcc_turbofan.json"
+OUT_DIR = reference.ROOT / "tests" / "data" / "pycycle_highmach"
+FOOT, LBM, RANKINE, HP = 0.3048, 0.45359237, 5.0 / 9.0, 745.69987158227022
+EARTH_RADIUS_M = 6356766.0  # US Standard Atmosphere 1976, for geometric -> geopotential
+PATH_Q_PA = 50000.0
+MACH_STEP = 0.1
+MACH_RANGE = (0.5, 3.6)
+
+
+def geopotential_m(geometric_m):
+    return EARTH_RADIUS_M * geometric_m / (EARTH_RADIUS_M + geometric_m)
+
+
+def standard_pressure_pa(h):
+    """US Standard Atmosphere 1976 pressure at geopotential altitude h (0-32 km), Pa."""
+    if h <= 11000.0:
+        return 101325.0 * (1.0 - 0.0065 * h / 288.15) ** 5.255877
+    if h <= 20000.0:
+        return 22632.06 * math.exp(-9.80665 * (h - 11000.0) / (287.05287 * 216.65))
+    return 5474.889 * (1.0 + 0.001 * (h - 20000.0) / 216.65) ** -34.16319
+
+
+def path_altitude_m(mach, q_pa=PATH_Q_PA):
+    """Geopotential altitude of the q_pa path at `mach` (0 where it would be below sea level)."""
+    target = q_pa / (0.7 * mach * mach)
+    if target >= standard_pressure_pa(0.0):
+        return 0.0
+    low, high = 0.0, 32000.0
+    for _ in range(80):
+        mid = 0.5 * (low + high)
+        low, high = (mid, high) if standard_pressure_pa(mid) > target else (low, mid)
+    return 0.5 * (low + high)
+
+
+def design_inputs(definition):
+    """The definition in the reference's design_inputs format (English units)."""
+    d = definition
+    ducts = {"inlet_duct": "inlet_duct", "splitter_core_duct": "core_duct",
+             "lpc_duct": "lpc_duct", "hpt_duct": "hpt_duct", "lpt_duct": "lpt_duct",
+             "bypass_duct": "bypass_duct", "mixer_duct": "mixer_duct"}
+    flight = d["design_flight"]
+    altitude = flight["altitude_m"]
+    if flight["altitude_kind"] == "geometric":
+        altitude = geopotential_m(altitude)
+    bleeds = d["bleeds"]
+    afterburner_t = d["afterburner"]["design_exit_temperature_k"]
+    return {
+        "alt_ft": altitude / FOOT,
+        "MN": flight["mach"],
+        "W_design_lbm_s": d["airflow_sizing"]["airflow_kg_s"] / LBM,
+        "T4_target_R": d["burner"]["design_exit_temperature_k"] / RANKINE,
+        "T_afterburner_target_R": None if afterburner_t is None else afterburner_t / RANKINE,
+        "mixer_ER_target (Pt core / Pt bypass, 'defined as 1 over 2')":
+            d["bypass_sizing"]["mixer_extraction_ratio"],
+        "map_names": {m: d[m]["map"] for m in ("fan", "lpc", "hpc", "hpt", "lpt")},
+        **{m: {"PR": d[m]["pressure_ratio"], "eff": d[m]["isentropic_efficiency"]}
+           for m in ("fan", "lpc", "hpc")},
+        "hpt_eff": d["hpt"]["isentropic_efficiency"],
+        "lpt_eff": d["lpt"]["isentropic_efficiency"],
+        "LP_Nmech_design_rpm": d["spools"]["low_pressure"]["design_speed_rpm"],
+        "HP_Nmech_design_rpm": d["spools"]["high_pressure"]["design_speed_rpm"],
+        "HPX_hp": d["spools"]["high_pressure"]["power_offtake_w"] / HP,
+        "inlet_ram_recovery": d["inlet"]["ram_recovery"],
+        "dPqP": {**{p: d["ducts"][j]["pressure_loss"] for p, j in ducts.items()},
+                 "burner": d["burner"]["pressure_loss"],
+                 "afterburner": d["afterburner"]["pressure_loss"]},
+        "mixed_nozz": {"Cfg": d["nozzle"]["gross_thrust_coefficient"]},
+        "bleeds": {"hpc.cool1": {"frac_W": bleeds["lpt_cooling_flow_fraction"],
+                                 "frac_P": bleeds["lpt_cooling_pressure_fraction"],
+                                 "frac_work": bleeds["lpt_cooling_work_fraction"]},
+                   "bld3.cool3": {"frac_W": bleeds["hpt_cooling_flow_fraction"]}},
+        "element_design_MN": {
+            "inlet": d["inlet"]["exit_mach"],
+            **{p: d["ducts"][j]["exit_mach"] for p, j in ducts.items()},
+            "fan": d["fan"]["exit_mach"], "splitter.MN1": d["splitter"]["core_exit_mach"],
+            "splitter.MN2": d["splitter"]["bypass_exit_mach"], "lpc": d["lpc"]["exit_mach"],
+            "hpc": d["hpc"]["exit_mach"], "bld3": bleeds["bleed_exit_mach"],
+            "burner": d["burner"]["exit_mach"], "hpt": d["hpt"]["exit_mach"],
+            "lpt": d["lpt"]["exit_mach"], "afterburner": d["afterburner"]["exit_mach"]},
+        # The OD point starts at the design point; the sweep moves it.
+        "od_point": {"MN": flight["mach"], "alt_ft": altitude / FOOT,
+                     "T4_R": d["burner"]["design_exit_temperature_k"] / RANKINE},
+    }
+
+
+def with_speeds(problem, point, row):
+    """Adds the spool speeds (rpm) and overall pressure ratio pyCycle solved at `point`."""
+    for spool in ("LP_Nmech", "HP_Nmech"):
+        row[f"{spool}_rpm"] = float(problem.get_val(f"{point}.{spool}", units="rpm")[0])
+    return row
+
+
+# Starting values of this cycle's magnitude at its design point (Mach 2.5: Pt2 28 psi,
+# Tt2 877 R, 220 lbm/s, bypass ratio 0.36), over the mixed-flow case's ones.
+GUESSES = {"fc.balance.Pt": 28.0, "fc.balance.Tt": 877.0, "mixer.balance.P_tot": 55.0,
+           "balance.FAR_core": 0.02}
+DESIGN_GUESSES = {"balance.BPR": 0.36, "balance.lpt_PR": 2.5, "balance.hpt_PR": 2.0}
+OD_GUESSES = {"balance.BPR": 0.36, "balance.W": 220.0, "balance.HP_Nmech": 14700.0,
+              "balance.LP_Nmech": 4670.0, "hpt.PR": 2.0, "lpt.PR": 2.5}
+
+
+def fresh_problem(inputs):
+    problem = reference.build({**inputs, "W_max_lbm_s": 600.0})
+    problem.set_solver_print(level=-1)
+    problem.model.OD.nonlinear_solver.options["maxiter"] = 40
+    problem.model.DESIGN.nonlinear_solver.options["maxiter"] = 40
+    reference.initial_guess(problem)
+    for point, guesses in (("DESIGN", DESIGN_GUESSES), ("OD", OD_GUESSES)):
+        for name, value in {**GUESSES, **guesses}.items():
+            problem[f"{point}.{name}"] = value
+    return problem
+
+
+def sweep(inputs, direction, record):
+    """The Mach sweep from the design Mach towards one end of MACH_RANGE; `record(rows)`
+    after every point, so a sweep cut short keeps what it solved."""
+    problem = fresh_problem(inputs)
+    t4 = inputs["T4_target_R"]
+    design_mach = inputs["MN"]
+    end = MACH_RANGE[1] if direction == "up" else MACH_RANGE[0]
+    step = MACH_STEP if direction == "up" else -MACH_STEP
+    rows = []
+    steps = int(round(abs(end - design_mach) / MACH_STEP))
+    for i in range(steps + 1):
+        mach = round(design_mach + i * step, 2)
+        row = sweeps.solve(problem, mach, path_altitude_m(mach) / FOOT, t4)
+        row = with_speeds(problem, "OD", row) if row["converged"] else row
+        print(direction, row, flush=True)
+        rows.append(row)
+        record(rows)
+        if not row["converged"]:
+            break
+    return rows
+
+
+def main():
+    reference.ensure_pycycle()
+    import os
+    os.chdir(reference.ROOT / "target")  # OpenMDAO writes its report folders to the cwd
+    inputs = design_inputs(json.loads(DEFINITION.read_text()))
+    OUT_DIR.mkdir(parents=True, exist_ok=True)
+    common = {"definition": "resources/engines/tbcc_turbofan.json",
+              "units": "pyCycle's English units (lbf, lbm/s, R, ft geopotential, rpm)"}
+    def write(out, name):
+        (OUT_DIR / name).write_text(json.dumps(out, indent=1))
+
+    for what in sys.argv[1:] or ["design", "up", "down"]:
+        if what == "design":
+            problem = fresh_problem(inputs)
+            start = time.perf_counter()
+            problem.run_model()
+            row = with_speeds(problem, "DESIGN", reference.results(problem, "DESIGN"))
+            row.update(MN=inputs["MN"], alt_ft=inputs["alt_ft"], T4_R=inputs["T4_target_R"],
+                       residual_norm=float(problem.model.DESIGN._residuals.get_norm()),
+                       seconds=time.perf_counter() - start)
+            for machine in ("fan", "lpc", "hpc"):
+                row[f"{machine}_PR"] = float(problem.get_val(f"DESIGN.{machine}.PR")[0])
+            for machine in ("hpt", "lpt"):
+                row[f"{machine}_PR"] = float(problem.get_val(f"DESIGN.{machine}.PR")[0])
+            row["converged"] = bool(row["residual_norm"] < 1e-6)
+            print("design", row, flush=True)
+            write({**common, "what": "design point", "point": row}, "design.json")
+        else:
+            what_text = (f"Mach sweep {what} from the design Mach along the "
+                         f"{PATH_Q_PA / 1000:.0f} kPa path at the design Tt4")
+            sweep(inputs, what, lambda rows: write(
+                {**common, "what": what_text, "points": rows}, f"mach_50kPa_{what}.json"))
+
+
+if __name__ == "__main__":
+    main()
