@@ -10,8 +10,8 @@ sized by the definition's airflow (100 kg/s) at its design flight (Mach 2.5, 153
 geometric = the geopotential altitude pyCycle takes) and Tt4 1800 K, afterburner unlit.
 
 Off design: a Mach sweep along the 50 kPa constant dynamic-pressure path (standard day,
-q0 = 0.7 p M^2, sea level where the path would be below it) at the design Tt4, in 0.1 Mach
-continuation steps from the design point up to Mach 3.6 and down to 0.5, each direction on a
+q0 = 0.7 p M^2, sea level where the path would be below it) at the design Tt4, in continuation
+steps (MACHS) from the design point up to Mach 3.6 and down to 0.5, each direction on a
 freshly built problem. A point counts as converged when the off-design residual norm is below
 1e-6; the first point that does not converge ends its direction (pyCycle does not recover
 from a failed Newton) and is recorded with "converged": false -- that is where pyCycle stops.
@@ -35,8 +35,11 @@ OUT_DIR = reference.ROOT / "tests" / "data" / "pycycle_highmach"
 FOOT, LBM, RANKINE, HP = 0.3048, 0.45359237, 5.0 / 9.0, 745.69987158227022
 EARTH_RADIUS_M = 6356766.0  # US Standard Atmosphere 1976, for geometric -> geopotential
 PATH_Q_PA = 50000.0
-MACH_STEP = 0.1
-MACH_RANGE = (0.5, 3.6)
+# Continuation steps from the design Mach: 0.1, and 0.05 above Mach 3.3 and below 2.2 (where
+# runs in 0.1 steps stopped, at 3.4 and 2.1).
+MACHS = {"up": [round(2.5 + 0.1 * i, 2) for i in range(9)]
+               + [round(3.35 + 0.05 * i, 2) for i in range(6)],
+         "down": [2.5, 2.4, 2.3, 2.2] + [round(2.15 - 0.05 * i, 2) for i in range(34)]}
 
 
 def geopotential_m(geometric_m):
@@ -132,7 +135,9 @@ OD_GUESSES = {"balance.BPR": 0.36, "balance.W": 220.0, "balance.HP_Nmech": 14700
 
 
 def fresh_problem(inputs):
-    problem = reference.build({**inputs, "W_max_lbm_s": 600.0})
+    # Bounds of the off-design balances widened for this cycle (airflow up to 275 lbm/s,
+    # bypass ratio down to 0.3 on the sweep).
+    problem = reference.build({**inputs, "W_max_lbm_s": 600.0, "BPR_min": 0.05})
     problem.set_solver_print(level=-1)
     problem.model.OD.nonlinear_solver.options["maxiter"] = 40
     problem.model.DESIGN.nonlinear_solver.options["maxiter"] = 40
@@ -144,17 +149,13 @@ def fresh_problem(inputs):
 
 
 def sweep(inputs, direction, record):
-    """The Mach sweep from the design Mach towards one end of MACH_RANGE; `record(rows)`
+    """The Mach sweep from the design Mach towards one end of the range (MACHS); `record(rows)`
     after every point, so a sweep cut short keeps what it solved."""
     problem = fresh_problem(inputs)
     t4 = inputs["T4_target_R"]
     design_mach = inputs["MN"]
-    end = MACH_RANGE[1] if direction == "up" else MACH_RANGE[0]
-    step = MACH_STEP if direction == "up" else -MACH_STEP
     rows = []
-    steps = int(round(abs(end - design_mach) / MACH_STEP))
-    for i in range(steps + 1):
-        mach = round(design_mach + i * step, 2)
+    for mach in MACHS[direction]:
         row = sweeps.solve(problem, mach, path_altitude_m(mach) / FOOT, t4)
         row = with_speeds(problem, "OD", row) if row["converged"] else row
         print(direction, row, flush=True)
@@ -174,7 +175,11 @@ def main():
     common = {"definition": "resources/engines/tbcc_turbofan.json",
               "units": "pyCycle's English units (lbf, lbm/s, R, ft geopotential, rpm)"}
     def write(out, name):
-        (OUT_DIR / name).write_text(json.dumps(out, indent=1))
+        # A diverged point carries NaN, which JSON has not: written as null.
+        finite = lambda v: None if isinstance(v, float) and not math.isfinite(v) else v
+        out = {**out, **({"points": [{k: finite(v) for k, v in row.items()}
+                                     for row in out["points"]]} if "points" in out else {})}
+        (OUT_DIR / name).write_text(json.dumps(out, indent=1, allow_nan=False))
 
     for what in sys.argv[1:] or ["design", "up", "down"]:
         if what == "design":

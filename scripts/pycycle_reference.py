@@ -65,7 +65,8 @@ def build(inputs):
     """The DESIGN + OD problem of `inputs` (the reference's design_inputs format). Optional
     keys for other definitions: "map_names" (as MAP_NAMES), "W_design_lbm_s" (design sized
     by airflow instead of Fn_target_lbf), "W_max_lbm_s" (the off-design airflow balance's
-    upper bound, 200 by default), T_afterburner_target_R None (afterburner unlit, FAR 0)."""
+    upper bound, 200 by default), "BPR_min" (the off-design bypass ratio's lower bound, 0.25
+    by default), T_afterburner_target_R None (afterburner unlit, FAR 0)."""
     import openmdao.api as om
     import pycycle.api as pyc
 
@@ -160,7 +161,8 @@ def build(inputs):
                       upper=inputs.get("W_max_lbm_s", 200.0),
                       units="lbm/s", eq_units="inch**2")
                 close("BPR", "splitter.BPR", "mixer.Fl_I1_calc:stat:P",
-                      "bypass_duct.Fl_O:stat:P", lower=0.25, upper=5.0, eq_units="psi")
+                      "bypass_duct.Fl_O:stat:P", lower=inputs.get("BPR_min", 0.25), upper=5.0,
+                      eq_units="psi")
                 for shaft, speed in [("lp_shaft", "LP_Nmech"), ("hp_shaft", "HP_Nmech")]:
                     close(speed, speed, f"{shaft}.pwr_in", f"{shaft}.pwr_out", val=1.0,
                           units="rpm", lower=500.0, eq_units="hp", use_mult=True, mult_val=-1)
