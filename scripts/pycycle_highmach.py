@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Makes tests/data/pycycle_highmach/{design,mach_50kPa}.json: NASA pyCycle running the
+"""Makes tests/data/pycycle_highmach/{design,mach_50kPa_up,mach_50kPa_down}.json: pyCycle on the
 high-Mach TBCC turbofan resources/engines/tbcc_turbofan.json (issue 12, part 3).
 
 The cycle is pyCycle's mixed-flow turbofan as scripts/pycycle_reference.py builds it (same
@@ -7,7 +7,7 @@ elements, bleeds, ducts, CEA Jet-A(g) chemistry), given the definition's numbers
 from the JSON: maps (FanMap, NCP01, HPCMap, HPTMap, LPTMap), pressure ratios, efficiencies,
 Mach numbers, losses, spool speeds, HPX, mixer extraction ratio, nozzle Cfg; the design is
 sized by the definition's airflow (100 kg/s) at its design flight (Mach 2.5, 15370 m
-geometric = the geopotential altitude pyCycle takes) and Tt4 1800 K, afterburner unlit.
+geometric, given to pyCycle as the geopotential 15333 m) and Tt4 1800 K, afterburner unlit.
 
 Off design: a Mach sweep along the 50 kPa constant dynamic-pressure path (standard day,
 q0 = 0.7 p M^2, sea level where the path would be below it) at the design Tt4, in continuation
@@ -16,8 +16,12 @@ freshly built problem. A point counts as converged when the off-design residual 
 1e-6; the first point that does not converge ends its direction (pyCycle does not recover
 from a failed Newton) and is recorded with "converged": false -- that is where pyCycle stops.
 
-    python3 scripts/pycycle_highmach.py [up|down|design ...]   (all by default; 20-120 s per
+    python3 scripts/pycycle_highmach.py [design|up|down ...]   (all by default; 35-150 s per
                                                                 point on the shared machine)
+
+Run with a Python that has om-pycycle 4.4.0 and numpy<2.4 (else it makes target/pycycle-venv,
+as pycycle_reference.py does). Last run: pyCycle converges from Mach 2.2 to 3.35 and stops at
+2.15 and 3.4.
 """
 
 import json
@@ -119,7 +123,7 @@ def design_inputs(definition):
 
 
 def with_speeds(problem, point, row):
-    """Adds the spool speeds (rpm) and overall pressure ratio pyCycle solved at `point`."""
+    """Adds the spool speeds (rpm) pyCycle solved at `point`."""
     for spool in ("LP_Nmech", "HP_Nmech"):
         row[f"{spool}_rpm"] = float(problem.get_val(f"{point}.{spool}", units="rpm")[0])
     return row
