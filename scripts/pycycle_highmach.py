@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Makes tests/data/pycycle_highmach/{design,mach_50kPa_up,mach_50kPa_down}.json: pyCycle on the
+"""Makes tests/data/pycycle_highmach/{design,design_stations,mach_50kPa_up,mach_50kPa_down}.json: pyCycle on the
 high-Mach TBCC turbofan resources/engines/tbcc_turbofan.json (issue 12, part 3).
 
 The cycle is pyCycle's mixed-flow turbofan as scripts/pycycle_reference.py builds it (same
@@ -10,13 +10,14 @@ sized by the definition's airflow (100 kg/s) at its design flight (Mach 2.5, 153
 geometric, given to pyCycle as the geopotential 15333 m) and Tt4 1800 K, afterburner unlit.
 
 Off design: a Mach sweep along the 50 kPa constant dynamic-pressure path (standard day,
-q0 = 0.7 p M^2, sea level where the path would be below it) at the design Tt4, in continuation
-steps (MACHS) from the design point up to Mach 3.6 and down to 0.5, each direction on a
-freshly built problem. A point counts as converged when the off-design residual norm is below
-1e-6; the first point that does not converge ends its direction (pyCycle does not recover
-from a failed Newton) and is recorded with "converged": false -- that is where pyCycle stops.
+q0 = 0.7 p M^2, sea level where the path would be below it) at the design Tt4, recorded every
+0.05 (MACHS) from the design point up to Mach 3.6 and down to 0.5, each direction on a
+freshly built problem, as a continuation (`sweep`: linear predictor, failed steps undone and
+halved). A point counts as converged when the off-design residual norm is below 1e-6; the
+first Mach number at which the smallest step does not converge ends its direction and is
+recorded with "converged": false -- that is where pyCycle stops.
 
-    python3 scripts/pycycle_highmach.py [design|up|down ...]   (all by default; 35-150 s per
+    python3 scripts/pycycle_highmach.py [design|stations|up|down ...]   (all by default; 35-150 s per
                                                                 point on the shared machine)
 
 Run with a Python that has om-pycycle 4.4.0 and numpy<2.4 (else it makes target/pycycle-venv,
@@ -39,11 +40,13 @@ OUT_DIR = reference.ROOT / "tests" / "data" / "pycycle_highmach"
 FOOT, LBM, RANKINE, HP = 0.3048, 0.45359237, 5.0 / 9.0, 745.69987158227022
 EARTH_RADIUS_M = 6356766.0  # US Standard Atmosphere 1976, for geometric -> geopotential
 PATH_Q_PA = 50000.0
-# Continuation steps from the design Mach: 0.1, and 0.05 above Mach 3.3 and below 2.2 (where
-# runs in 0.1 steps stopped, at 3.4 and 2.1).
-MACHS = {"up": [round(2.5 + 0.1 * i, 2) for i in range(9)]
-               + [round(3.35 + 0.05 * i, 2) for i in range(6)],
-         "down": [2.5, 2.4, 2.3, 2.2] + [round(2.15 - 0.05 * i, 2) for i in range(34)]}
+# The recorded Mach numbers of each direction, every 0.05 from the design Mach to the end
+# of the turbine leg (3.6) and down to 0.5; between two of them the continuation steps
+# adaptively (`sweep`).
+MACHS = {"up": [round(2.5 + 0.05 * i, 2) for i in range(23)],
+         "down": [round(2.5 - 0.05 * i, 2) for i in range(41)]}
+# The continuation's smallest Mach step: below it a direction ends where it failed.
+MIN_MACH_STEP = 0.05 / 16
 
 
 def geopotential_m(geometric_m):
@@ -153,21 +156,87 @@ def fresh_problem(inputs):
 
 
 def sweep(inputs, direction, record):
-    """The Mach sweep from the design Mach towards one end of the range (MACHS); `record(rows)`
-    after every point, so a sweep cut short keeps what it solved."""
+    """The Mach sweep from the design Mach towards one end of the range (MACHS), a
+    continuation: each step starts from the last converged solution extrapolated linearly
+    along the path (every output of the problem), and a step that does not converge is
+    undone (the outputs restored) and halved, down to MIN_MACH_STEP; `record(rows)` after
+    every recorded point, so a sweep cut short keeps what it solved. The last row is where
+    pyCycle stops: the Mach number its smallest step failed at, "converged": false."""
     problem = fresh_problem(inputs)
     t4 = inputs["T4_target_R"]
-    design_mach = inputs["MN"]
+    outputs = problem.model._outputs
     rows = []
-    for mach in MACHS[direction]:
-        row = sweeps.solve(problem, mach, path_altitude_m(mach) / FOOT, t4)
-        row = with_speeds(problem, "OD", row) if row["converged"] else row
+    solved = []  # (Mach, outputs) of the last two converged steps
+    for target in MACHS[direction]:
+        step = target - solved[-1][0] if solved else 0.0
+        while True:
+            mach = round(solved[-1][0] + step, 6) if solved else target
+            if len(solved) == 2:
+                (m0, x0), (m1, x1) = solved
+                outputs.set_val(x1 + (x1 - x0) * (mach - m1) / (m1 - m0))
+            row = sweeps.solve(problem, mach, path_altitude_m(mach) / FOOT, t4)
+            if row["converged"]:
+                solved = (solved + [(mach, outputs.asarray(copy=True))])[-2:]
+                if mach == target:
+                    break
+                step = target - mach
+                continue
+            print(direction, "not converged", row, flush=True)
+            if not solved or abs(step) / 2 < MIN_MACH_STEP:
+                row["smallest_step"] = step
+                rows.append(row)
+                record(rows)
+                return rows
+            outputs.set_val(solved[-1][1])
+            step /= 2
+        row = with_speeds(problem, "OD", row)
         print(direction, row, flush=True)
         rows.append(row)
         record(rows)
-        if not row["converged"]:
-            break
     return rows
+
+
+# The design-point quantities beside the stations: per machine its pressure ratio,
+# efficiency, shaft power and map scalers (pyCycle's s_* outputs), per bleed its flow.
+MACHINE_SCALERS = {"fan": ("s_PR", "s_Wc", "s_eff", "s_Nc"), "lpc": ("s_PR", "s_Wc", "s_eff", "s_Nc"),
+                   "hpc": ("s_PR", "s_Wc", "s_eff", "s_Nc"), "hpt": ("s_PR", "s_Wp", "s_eff", "s_Np"),
+                   "lpt": ("s_PR", "s_Wp", "s_eff", "s_Np")}
+BLEED_PORTS = {"lpt_cooling": "hpc.cool1", "hpt_cooling": "bld3.cool3"}
+
+
+def design_stations(inputs):
+    """The DESIGN point station by station (SI): Pt, Tt, W, Ps, Mach, area at every station
+    (pycycle_sweeps.DESIGN_STATIONS), the mixer's core entry (its static pressure against
+    the bypass stream's), the machines and the bleeds."""
+    problem = fresh_problem(inputs)
+    problem.run_model()
+    value = lambda name, units=None: float(problem.get_val(f"DESIGN.{name}", units=units)[0])
+    stations = [{"station": station, "port": port,
+                 "Pt_Pa": value(f"{port}:tot:P", "Pa"), "Tt_K": value(f"{port}:tot:T", "K"),
+                 "W_kg_s": value(f"{port}:stat:W", "kg/s"),
+                 "Ps_Pa": value(f"{port}:stat:P", "Pa"), "MN": value(f"{port}:stat:MN"),
+                 "area_m2": None if port == "fc.Fl_O" else value(f"{port}:stat:area", "m**2")}
+                for station, port in sweeps.DESIGN_STATIONS]
+    machines = {}
+    for machine, scalers in MACHINE_SCALERS.items():
+        machines[machine] = {"PR": value(f"{machine}.PR"), "eff": value(f"{machine}.eff"),
+                             "power_W": value(f"{machine}.power", "W"),
+                             **{s: value(f"{machine}.{s}") for s in scalers}}
+    bleeds = {name: {"W_kg_s": value(f"{port}:stat:W", "kg/s"),
+                     "Pt_Pa": value(f"{port}:tot:P", "Pa"), "Tt_K": value(f"{port}:tot:T", "K")}
+              for name, port in BLEED_PORTS.items()}
+    return {"what": "pyCycle on tbcc_turbofan.json, DESIGN point, every station "
+                    "(scripts/pycycle_highmach.py stations)",
+            "units": "SI", "residual_norm": float(problem.model.DESIGN._residuals.get_norm()),
+            "stations": stations,
+            "mixer_core_entry": {"Ps_Pa": value("mixer.Fl_I1_calc:stat:P", "Pa"),
+                                 "MN": value("mixer.Fl_I1_calc:stat:MN"),
+                                 "area_m2": value("mixer.Fl_I1_calc:stat:area", "m**2")},
+            "mixer_ER": value("mixer.ER"), "BPR": value("balance.BPR"),
+            "machines": machines, "bleeds": bleeds,
+            "burner_FAR": value("burner.Fl_I:FAR"), "Wfuel_kg_s": value("perf.Wfuel", "kg/s"),
+            "nozzle_throat_area_m2": value("mixed_nozz.Throat:stat:area", "m**2"),
+            "Fg_N": value("perf.Fg", "N"), "Fn_N": value("perf.Fn", "N")}
 
 
 def main():
@@ -185,8 +254,12 @@ def main():
                                      for row in out["points"]]} if "points" in out else {})}
         (OUT_DIR / name).write_text(json.dumps(out, indent=1, allow_nan=False))
 
-    for what in sys.argv[1:] or ["design", "up", "down"]:
-        if what == "design":
+    for what in sys.argv[1:] or ["design", "stations", "up", "down"]:
+        if what == "stations":
+            out = design_stations(inputs)
+            print("stations", out, flush=True)
+            (OUT_DIR / "design_stations.json").write_text(json.dumps(out, indent=1))
+        elif what == "design":
             problem = fresh_problem(inputs)
             start = time.perf_counter()
             problem.run_model()

@@ -519,7 +519,7 @@ impl Turbofan {
         let mut unknowns = DesignUnknowns {
             airflow: airflow_guess,
             bypass_ratio: bypass_guess,
-            turbine_pressure_ratios: TurbineSet { hpt: 2.0, lpt: 4.0 },
+            turbine_pressure_ratios: TurbineSet { hpt: 2.0, lpt: 3.0 },
         }
         .to_vector();
         let run = |x: &DesignUnknowns<f64>| -> TurbofanResult<CycleState> {
