@@ -11,7 +11,7 @@ geometric, given to pyCycle as the geopotential 15333 m) and Tt4 1800 K, afterbu
 
 Off design: a Mach sweep along the 50 kPa constant dynamic-pressure path (standard day,
 q0 = 0.7 p M^2, sea level where the path would be below it) at the design Tt4, recorded every
-0.05 (MACHS) from the design point up to Mach 3.6 and down to 0.5, each direction on a
+0.05 (MACHS) (0.1 in Mach 2.2-3.3) from the design point up to Mach 3.6 and down to 0.5, each direction on a
 freshly built problem, as a continuation (`sweep`: linear predictor, failed steps undone and
 halved). A point counts as converged when the off-design residual norm is below 1e-6; the
 first Mach number at which the smallest step does not converge ends its direction and is
@@ -40,11 +40,12 @@ OUT_DIR = reference.ROOT / "tests" / "data" / "pycycle_highmach"
 FOOT, LBM, RANKINE, HP = 0.3048, 0.45359237, 5.0 / 9.0, 745.69987158227022
 EARTH_RADIUS_M = 6356766.0  # US Standard Atmosphere 1976, for geometric -> geopotential
 PATH_Q_PA = 50000.0
-# The recorded Mach numbers of each direction, every 0.05 from the design Mach to the end
-# of the turbine leg (3.6) and down to 0.5; between two of them the continuation steps
-# adaptively (`sweep`).
-MACHS = {"up": [round(2.5 + 0.05 * i, 2) for i in range(23)],
-         "down": [round(2.5 - 0.05 * i, 2) for i in range(41)]}
+# The recorded Mach numbers of each direction: every 0.1 where 0.1 steps converge (Mach
+# 2.2-3.3, the first runs), then every 0.05 to the end of the turbine leg (3.6) and down to
+# 0.5; between two of them the continuation steps adaptively (`sweep`).
+MACHS = {"up": [round(2.5 + 0.1 * i, 2) for i in range(9)]
+               + [round(3.35 + 0.05 * i, 2) for i in range(6)],
+         "down": [2.5, 2.4, 2.3, 2.2] + [round(2.15 - 0.05 * i, 2) for i in range(34)]}
 # The continuation's smallest Mach step: below it a direction ends where it failed.
 MIN_MACH_STEP = 0.05 / 16
 

@@ -2,9 +2,10 @@
 //! running the same cycle (tests/data/pycycle_highmach/, made by
 //! scripts/pycycle_highmach.py: same maps, design point, losses and efficiencies; CEA
 //! equilibrium thermodynamics): the design point and the Mach sweep along the 50 kPa path
-//! at the design Tt4, with frozen and with equilibrium burner chemistry. Tables the
+//! at the design Tt4, with frozen and with equilibrium burner chemistry and with the
+//! definition's monotone-cubic and pyCycle's multilinear map interpolation. Tables the
 //! deviation per quantity (net thrust, fuel flow, airflow, OPR, bypass ratio, N1, N2) and
-//! asserts the bounds below. Points pyCycle did not converge are left out and named (the
+//! asserts the bounds below; the design point is also compared station by station. Points pyCycle did not converge are left out and named (the
 //! first of them is where pyCycle stops). `cargo test --release --test
 //! turbofan_pycycle_highmach -- --nocapture`.
 
@@ -20,21 +21,28 @@ const FOOT: f64 = 0.3048;
 const RANKINE: f64 = 5.0 / 9.0;
 
 const QUANTITIES: [&str; 7] = ["Fn", "Wfuel", "W", "OPR", "BPR", "N1", "N2"];
-/// Largest |deviation| allowed with equilibrium chemistry over the design point and the
-/// sweep, per quantity of QUANTITIES: the measured worst case rounded up (BOUND_REASONS).
-/// The chemistry and map interpolation the bounds hold for.
-const BOUNDED: (Chemistry, MapInterpolation) =
-    (Chemistry::Equilibrium, MapInterpolation::MonotoneCubic);
-const EQUILIBRIUM_BOUNDS: [f64; 7] = [0.02, 0.025, 0.01, 0.05, 0.12, 0.035, 0.01];
-const BOUND_REASONS: &str = "the measured worst case rounded up, NOT the mixed-flow \
-    engine's bounds (1.6 % Fn, 1 % Wfuel, 1.1 % W in tests/turbofan_pycycle_sweeps.rs): at \
-    design the bypass ratio is 4.9 % below pyCycle's (HPT pressure ratio +0.26 %, LPT \
-    -0.26 %: the HP/LP work split the mixed-flow engine shows too, where it moves its bypass \
-    ratio by -1.1 %, amplified at a bypass ratio of 0.36), so the core takes 1.3 % more air \
-    and fuel; off design OPR, N1 and bypass ratio drift from pyCycle's with the distance \
-    from the design Mach (OPR -4 %, N1 -2.7 % at Mach 3.35; bypass ratio -10 % at 2.2), \
-    a difference on the map side whose cause is not identified; thrust stays within 1.7 % \
-    and airflow within 0.8 %";
+/// Largest |deviation| allowed over the design point and the sweep, per quantity of
+/// QUANTITIES, with equilibrium chemistry (the one comparable with pyCycle's CEA: burner
+/// fuel-air ratio -0.04 % at design, frozen -1.5 %), for the definition's monotone-cubic maps
+/// and for pyCycle's slinear ones: the measured worst case rounded up (BOUND_REASONS).
+const BOUNDS: [(MapInterpolation, [f64; 7]); 2] = [
+    (
+        MapInterpolation::MonotoneCubic,
+        [0.0051, 0.018, 0.004, 0.0095, 0.054, 0.0079, 0.0016],
+    ),
+    (
+        MapInterpolation::Multilinear,
+        [0.0011, 0.0148, 0.0029, 0.0065, 0.049, 0.005, 0.0012],
+    ),
+];
+const BOUND_REASONS: &str = "the measured worst case rounded up. At design the bypass \
+    ratio is 4.9 % below pyCycle's because our turbines expand the burner's products frozen \
+    and pyCycle's CEA gas recombines as it expands (HPT pressure ratio +0.22 %, exit Tt \
+    -0.45 %; the LPT's specific work -0.8 %, which the LP balance at a bypass ratio of 0.36 \
+    turns into +1.3 % core flow and fuel): scripts/pycycle_highmach_turbines.py. Off design \
+    the rest stays within 0.3 % airflow and 0.7 % OPR with pyCycle's maps; with the \
+    definition's monotone-cubic maps (design map points between map lines) OPR and N1 drift \
+    up to 0.9 % and 0.8 %";
 
 fn data(name: &str) -> Value {
     let path = format!(
@@ -122,7 +130,7 @@ fn compare(engine: &Turbofan) -> Vec<(String, [f64; 7])> {
 
 #[test]
 fn high_mach_turbofan_against_pycycle_at_design_and_along_the_50_kpa_path() {
-    let mut largest = [0.0_f64; 7];
+    let mut largest = [[0.0_f64; 7]; BOUNDS.len()];
     for (chemistry, interpolation) in [Chemistry::Frozen, Chemistry::Equilibrium]
         .into_iter()
         .flat_map(|c| INTERPOLATIONS.map(|i| (c, i)))
@@ -156,45 +164,102 @@ fn high_mach_turbofan_against_pycycle_at_design_and_along_the_50_kpa_path() {
         for (name, (d, at)) in QUANTITIES.iter().zip(&worst) {
             println!("  worst {name}: {:+.2} % at {at}", 100.0 * d);
         }
-        if (chemistry, interpolation) == BOUNDED {
-            largest = worst.map(|(d, _)| d.abs());
+        let bounded = BOUNDS.iter().position(|(i, _)| *i == interpolation);
+        if let (Chemistry::Equilibrium, Some(case)) = (chemistry, bounded) {
+            largest[case] = worst.map(|(d, _)| d.abs());
         }
     }
     println!("bounds: {BOUND_REASONS}");
-    for ((name, largest), bound) in QUANTITIES.iter().zip(largest).zip(EQUILIBRIUM_BOUNDS) {
-        assert!(
-            largest <= bound,
-            "{name}: |deviation| {largest} above {bound}"
-        );
+    for ((interpolation, bounds), largest) in BOUNDS.iter().zip(largest) {
+        for ((name, largest), bound) in QUANTITIES.iter().zip(largest).zip(bounds) {
+            assert!(
+                largest <= *bound,
+                "{interpolation:?} maps, {name}: |deviation| {largest} above {bound}"
+            );
+        }
     }
 }
 
-/// Unit factors from pyCycle's English-unit map scalars to ours (SI, maps in their
-/// published units): s_Wc (kg/s per lbm/s), s_Np (1/sqrt(K) per 1/sqrt(R)), s_Wp
-/// (kg sqrt(K)/(s Pa) per lbm sqrt(R)/(s psi)); s_PR, s_eff and s_Nc have none.
+/// psi in Pa, for pyCycle's turbine flow scalar s_Wp (lbm sqrt(R)/(s psi)).
 const PSI: f64 = 6_894.757_293_168_361;
+
+/// The design comparison's groups: name, largest |deviation| allowed (the measured worst
+/// over frozen and equilibrium chemistry and both map interpolations, rounded up) and what
+/// the group holds.
+const DESIGN_GROUPS: [(&str, f64, &str); 9] = [
+    (
+        "upstream",
+        3e-4,
+        "stations 0-21, every quantity (measured 0.023 %: Tt, the air's thermodynamic data)",
+    ),
+    (
+        "compression",
+        3e-4,
+        "stations 22-4 and 13-16: Pt, Tt, Ps, Mach (0.022 %)",
+    ),
+    (
+        "split flows",
+        0.041,
+        "stations 22-55 and 13-16: W and area (bypass -4.04 %, core +1.51 %: the bypass ratio)",
+    ),
+    (
+        "turbine exits",
+        0.0062,
+        "stations 44-55: Pt, Tt, Ps, Mach (LPT exit Tt -0.602 %, HPT exit Pt -0.262 %: frozen expansion)",
+    ),
+    (
+        "mixed",
+        0.0011,
+        "stations 6-7, every quantity, nozzle throat, Fg, Fn (afterburner exit area -0.104 %)",
+    ),
+    (
+        "bypass ratio",
+        0.055,
+        "the splitter's bypass ratio (-5.455 % frozen, -4.860 % equilibrium)",
+    ),
+    (
+        "mixer balance",
+        1e-3,
+        "mixer ER, core- and bypass-entry static pressure, core-entry Mach (-0.086 %)",
+    ),
+    (
+        "bleeds",
+        0.016,
+        "cooling flows (the core flow, +1.51 %) and pressure",
+    ),
+    (
+        "compressor scalers",
+        2e-4,
+        "fan, LPC, HPC s_PR, s_eff, s_Nc with pyCycle's slinear maps (0.012 %); with monotone \
+         cubic maps they are tabled, not bounded (fan s_PR -0.16 %: the design map point is \
+         between the map's lines)",
+    ),
+];
 
 /// The design point station by station against pyCycle's
 /// (tests/data/pycycle_highmach/design_stations.json, `scripts/pycycle_highmach.py
 /// stations`): Pt, Tt, W, Ps, Mach and area at every station 0-7, the splitter's bypass
 /// ratio, the mixer's entry static pressures, the machines (pressure ratio, efficiency,
 /// power, map scalers), the bleeds, the nozzle throat, thrust and fuel, with frozen and
-/// equilibrium chemistry. Tables every deviation (ours / pyCycle - 1) and asserts the
-/// bounds below.
+/// equilibrium chemistry and both map interpolations. Tables every deviation (ours /
+/// pyCycle - 1) and asserts DESIGN_GROUPS.
 #[test]
 fn high_mach_design_point_station_by_station_against_pycycle() {
     let data = data("design_stations");
     assert!(data["residual_norm"].as_f64().unwrap() < 1e-6);
     let theirs = |v: &Value, key: &str| v[key].as_f64().unwrap();
-    let scaler_units = [
-        ("s_PR", 1.0),
-        ("s_eff", 1.0),
-        ("s_Wc", LBM),
-        ("s_Nc", 1.0),
-        ("s_Wp", LBM * RANKINE.sqrt() / PSI),
-        ("s_Np", 1.0 / RANKINE.sqrt()),
-    ];
-    let mut worst = DesignWorst::default();
+    // From pyCycle's English-unit scalars to ours (SI, maps in their published units).
+    let scaler_unit = |key: &str| match key {
+        "s_Wc" => LBM,
+        "s_Wp" => LBM * RANKINE.sqrt() / PSI,
+        "s_Np" => 1.0 / RANKINE.sqrt(),
+        _ => 1.0,
+    };
+    let mut worst: Vec<Worst> = vec![Worst::default(); DESIGN_GROUPS.len()];
+    let mut see = |group: &str, deviation: f64, at: &str| {
+        let index = DESIGN_GROUPS.iter().position(|g| g.0 == group).unwrap();
+        worst[index].see(deviation, at);
+    };
     for (chemistry, interpolation) in [Chemistry::Frozen, Chemistry::Equilibrium]
         .into_iter()
         .flat_map(|c| INTERPOLATIONS.map(|i| (c, i)))
@@ -203,7 +268,8 @@ fn high_mach_design_point_station_by_station_against_pycycle() {
         let state = engine.sizing().design_state();
         let ours = state.stations();
         let performance = engine.design_performance();
-        println!("{chemistry:?}, {interpolation:?} maps: design stations, ours / pyCycle - 1");
+        let case = format!("{chemistry:?}, {interpolation:?}");
+        println!("{case} maps: design stations, ours / pyCycle - 1");
         println!("| station | pyCycle port | Pt | Tt | W | Ps | Mach | area |");
         println!("|---|---|---|---|---|---|---|---|");
         for station in data["stations"].as_array().unwrap() {
@@ -217,10 +283,7 @@ fn high_mach_design_point_station_by_station_against_pycycle() {
                 (mine.area_m2, mine.static_pressure_pa, mine.mach) =
                     (Some(duct.area), Some(statics.pressure), Some(statics.mach));
             }
-            let d = |ours: Option<f64>, key: &str| {
-                let theirs = station[key].as_f64()?;
-                Some(ours? / theirs - 1.0)
-            };
+            let d = |ours: Option<f64>, key: &str| Some(ours? / station[key].as_f64()? - 1.0);
             let cells = [
                 d(Some(mine.total_pressure_pa), "Pt_Pa"),
                 d(Some(mine.total_temperature_k), "Tt_K"),
@@ -238,158 +301,213 @@ fn high_mach_design_point_station_by_station_against_pycycle() {
                 station["port"].as_str().unwrap(),
                 text.join(" | ")
             );
-            for (worst, cell) in worst.stations.iter_mut().zip(cells) {
-                worst.see(cell.unwrap_or(0.0), name);
+            let at = format!("station {name}, {case}");
+            for (quantity, cell) in cells.iter().enumerate() {
+                let flow_or_area = quantity == 2 || quantity == 5;
+                let group = match name {
+                    "0" | "1" | "2" | "21" => "upstream",
+                    "6" | "61" | "7" => "mixed",
+                    _ if flow_or_area => "split flows",
+                    "44" | "45" | "5" | "55" => "turbine exits",
+                    _ => "compression",
+                };
+                see(group, cell.unwrap_or(0.0), &at);
             }
         }
-        let core_entry = &state.mixer.core.static_state.unwrap();
-        let bypass_entry = &state.mixer.bypass.static_state.unwrap();
+        let core_entry = state.mixer.core.static_state.unwrap();
+        let bypass_entry = state.mixer.bypass.static_state.unwrap();
         let mixer = &data["mixer_core_entry"];
-        let scalars = [
-            ("BPR", performance.bypass_ratio, theirs(&data, "BPR")),
+        let bleeds = &data["bleeds"];
+        let cycle = [
             (
+                "bypass ratio",
+                "BPR",
+                performance.bypass_ratio,
+                theirs(&data, "BPR"),
+            ),
+            (
+                "mixer balance",
                 "mixer ER",
                 performance.mixer_extraction_ratio,
                 theirs(&data, "mixer_ER"),
             ),
             (
+                "mixer balance",
                 "mixer core entry Ps",
                 core_entry.pressure,
                 theirs(mixer, "Ps_Pa"),
             ),
             (
-                "mixer core entry Mach",
-                core_entry.mach,
-                theirs(mixer, "MN"),
-            ),
-            (
-                "mixer core entry area",
-                state.mixer.core.area,
-                theirs(mixer, "area_m2"),
-            ),
-            (
+                "mixer balance",
                 "mixer bypass entry Ps",
                 bypass_entry.pressure,
                 theirs(&data["stations"][16], "Ps_Pa"),
             ),
             (
+                "mixer balance",
+                "mixer core entry Mach",
+                core_entry.mach,
+                theirs(mixer, "MN"),
+            ),
+            (
+                "split flows",
+                "mixer core entry area",
+                state.mixer.core.area,
+                theirs(mixer, "area_m2"),
+            ),
+            (
+                "bleeds",
                 "LPT cooling W",
                 state.hpc.bleeds[0].mass_flow(),
-                theirs(&data["bleeds"]["lpt_cooling"], "W_kg_s"),
+                theirs(&bleeds["lpt_cooling"], "W_kg_s"),
             ),
             (
+                "bleeds",
                 "LPT cooling Pt",
                 state.hpc.bleeds[0].total_pressure(),
-                theirs(&data["bleeds"]["lpt_cooling"], "Pt_Pa"),
+                theirs(&bleeds["lpt_cooling"], "Pt_Pa"),
             ),
             (
+                "bleeds",
                 "HPT cooling W",
                 state.bleed.bleeds[0].mass_flow(),
-                theirs(&data["bleeds"]["hpt_cooling"], "W_kg_s"),
+                theirs(&bleeds["hpt_cooling"], "W_kg_s"),
             ),
             (
+                "mixed",
+                "nozzle throat area",
+                performance.nozzle_throat_area_m2,
+                theirs(&data, "nozzle_throat_area_m2"),
+            ),
+            (
+                "mixed",
+                "Fg",
+                performance.gross_thrust_n,
+                theirs(&data, "Fg_N"),
+            ),
+            (
+                "mixed",
+                "Fn",
+                performance.net_thrust_n,
+                theirs(&data, "Fn_N"),
+            ),
+            // Tabled, not bounded here: the sweep bounds fuel flow.
+            (
+                "",
                 "burner FAR",
                 performance.burner_fuel_air_ratio,
                 theirs(&data, "burner_FAR"),
             ),
             (
+                "",
                 "Wfuel",
                 performance.fuel_flow_kg_s,
                 theirs(&data, "Wfuel_kg_s"),
             ),
-            (
-                "nozzle throat area",
-                performance.nozzle_throat_area_m2,
-                theirs(&data, "nozzle_throat_area_m2"),
-            ),
-            ("Fg", performance.gross_thrust_n, theirs(&data, "Fg_N")),
-            ("Fn", performance.net_thrust_n, theirs(&data, "Fn_N")),
         ];
-        for (name, ours, theirs) in scalars {
+        for (group, name, ours, theirs) in cycle {
             let d = ours / theirs - 1.0;
             println!("  {name}: {ours:.6} / {theirs:.6} ({:+.3} %)", 100.0 * d);
-            worst.cycle.see(d, name);
+            if !group.is_empty() {
+                see(group, d, &format!("{name}, {case}"));
+            }
         }
         let maps = engine.maps();
+        let p = performance;
         let machines = [
             (
                 "fan",
                 maps.fan.scalars(),
-                performance.fan_pressure_ratio,
-                performance.fan_efficiency,
-                performance.fan_power_w,
+                p.fan_pressure_ratio,
+                p.fan_efficiency,
+                p.fan_power_w,
             ),
             (
                 "lpc",
                 maps.lpc.scalars(),
-                performance.lpc_pressure_ratio,
-                performance.lpc_efficiency,
-                performance.lpc_power_w,
+                p.lpc_pressure_ratio,
+                p.lpc_efficiency,
+                p.lpc_power_w,
             ),
             (
                 "hpc",
                 maps.hpc.scalars(),
-                performance.hpc_pressure_ratio,
-                performance.hpc_efficiency,
-                performance.hpc_power_w,
+                p.hpc_pressure_ratio,
+                p.hpc_efficiency,
+                p.hpc_power_w,
             ),
             (
                 "hpt",
                 maps.hpt.scalars(),
-                performance.hpt_pressure_ratio,
-                performance.hpt_efficiency,
-                performance.hpt_power_w,
+                p.hpt_pressure_ratio,
+                p.hpt_efficiency,
+                p.hpt_power_w,
             ),
             (
                 "lpt",
                 maps.lpt.scalars(),
-                performance.lpt_pressure_ratio,
-                performance.lpt_efficiency,
-                performance.lpt_power_w,
+                p.lpt_pressure_ratio,
+                p.lpt_efficiency,
+                p.lpt_power_w,
             ),
         ];
         for (name, scalars, pressure_ratio, efficiency, power) in machines {
             let machine = &data["machines"][name];
-            let (flow, speed) = if name.ends_with('t') {
-                ("s_Wp", "s_Np")
-            } else {
+            let compressor = !name.ends_with('t');
+            let (flow, speed) = if compressor {
                 ("s_Wc", "s_Nc")
+            } else {
+                ("s_Wp", "s_Np")
             };
-            let unit = |key: &str| scaler_units.iter().find(|(k, _)| *k == key).unwrap().1;
             let rows = [
                 ("PR", pressure_ratio, theirs(machine, "PR")),
                 ("eff", efficiency, theirs(machine, "eff")),
                 ("power", power, theirs(machine, "power_W").abs()),
                 ("s_PR", scalars.pressure_ratio, theirs(machine, "s_PR")),
                 ("s_eff", scalars.efficiency, theirs(machine, "s_eff")),
-                (flow, scalars.flow, theirs(machine, flow) * unit(flow)),
-                (speed, scalars.speed, theirs(machine, speed) * unit(speed)),
+                (
+                    flow,
+                    scalars.flow,
+                    theirs(machine, flow) * scaler_unit(flow),
+                ),
+                (
+                    speed,
+                    scalars.speed,
+                    theirs(machine, speed) * scaler_unit(speed),
+                ),
             ];
             let cells: Vec<String> = rows
                 .iter()
                 .map(|(key, ours, theirs)| {
                     let d = ours / theirs - 1.0;
-                    worst.machines.see(d, &format!("{name} {key}"));
+                    let bounded = compressor
+                        && interpolation == MapInterpolation::Multilinear
+                        && ["s_PR", "s_eff", "s_Nc"].contains(key);
+                    if bounded {
+                        see("compressor scalers", d, &format!("{name} {key}, {case}"));
+                    }
                     format!("{key} {:+.3} %", 100.0 * d)
                 })
                 .collect();
             println!("  {name}: {}", cells.join(", "));
         }
     }
-    println!("worst over both chemistries:");
-    for (what, (d, at)) in ["Pt", "Tt", "W", "Ps", "Mach", "area"]
-        .iter()
-        .zip(&worst.stations)
-        .map(|(w, s)| (*w, (s.deviation, s.at.clone())))
-        .chain([
-            ("cycle", (worst.cycle.deviation, worst.cycle.at.clone())),
-            (
-                "machines",
-                (worst.machines.deviation, worst.machines.at.clone()),
-            ),
-        ])
-    {
-        println!("  {what}: {:+.3} % at {at}", 100.0 * d);
+    println!("worst per group over both chemistries and interpolations:");
+    for ((name, bound, what), worst) in DESIGN_GROUPS.iter().zip(&worst) {
+        println!(
+            "  {name}: {:+.3} % at {} (bound {:.3} %: {what})",
+            100.0 * worst.deviation,
+            worst.at,
+            100.0 * bound
+        );
+    }
+    for ((name, bound, _), worst) in DESIGN_GROUPS.iter().zip(&worst) {
+        assert!(
+            worst.deviation.abs() <= *bound,
+            "{name}: {} at {} above {bound}",
+            worst.deviation,
+            worst.at
+        );
     }
 }
 
@@ -409,14 +527,4 @@ impl Worst {
             };
         }
     }
-}
-
-#[derive(Debug, Default)]
-struct DesignWorst {
-    /// Pt, Tt, W, Ps, Mach, area over the stations.
-    stations: [Worst; 6],
-    /// Bypass ratio, mixer, bleeds, fuel, nozzle, thrust.
-    cycle: Worst,
-    /// Pressure ratios, efficiencies, powers, map scalers.
-    machines: Worst,
 }
