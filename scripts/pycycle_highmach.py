@@ -11,13 +11,13 @@ geometric, given to pyCycle as the geopotential 15333 m) and Tt4 1800 K, afterbu
 
 Off design: a Mach sweep along the 50 kPa constant dynamic-pressure path (standard day,
 q0 = 0.7 p M^2, sea level where the path would be below it) at the design Tt4, recorded every
-0.05 (MACHS) (0.1 in Mach 2.2-3.3) from the design point up to Mach 3.6 and down to 0.5, each direction on a
+0.05 (MACHS; 0.1 in Mach 2.2-2.5, 0.2 in 2.5-3.3) from the design point up to Mach 3.6 and down to 0.5, each direction on a
 freshly built problem, as a continuation (`sweep`: linear predictor, failed steps undone and
 halved). A point counts as converged when the off-design residual norm is below 1e-6; the
 first Mach number at which the smallest step does not converge ends its direction and is
 recorded with "converged": false -- that is where pyCycle stops.
 
-    python3 scripts/pycycle_highmach.py [design|stations|up|down ...]   (all by default; 35-150 s per
+    python3 scripts/pycycle_highmach.py [design|up|down ...]   (all by default; 35-150 s per
                                                                 point on the shared machine)
 
 Run with a Python that has om-pycycle 4.4.0 and numpy<2.4 (else it makes target/pycycle-venv,
@@ -40,10 +40,11 @@ OUT_DIR = reference.ROOT / "tests" / "data" / "pycycle_highmach"
 FOOT, LBM, RANKINE, HP = 0.3048, 0.45359237, 5.0 / 9.0, 745.69987158227022
 EARTH_RADIUS_M = 6356766.0  # US Standard Atmosphere 1976, for geometric -> geopotential
 PATH_Q_PA = 50000.0
-# The recorded Mach numbers of each direction: every 0.1 where 0.1 steps converge (Mach
-# 2.2-3.3, the first runs), then every 0.05 to the end of the turbine leg (3.6) and down to
-# 0.5; between two of them the continuation steps adaptively (`sweep`).
-MACHS = {"up": [round(2.5 + 0.1 * i, 2) for i in range(9)]
+# The recorded Mach numbers of each direction: every 0.1 down to 2.2 and every 0.2 up to 3.3
+# (where the first runs converged in 0.1 steps; 0.2 to save time on the shared machine),
+# then every 0.05 to the end of the turbine leg (3.6) and down to 0.5; between two of them
+# the continuation steps adaptively (`sweep`).
+MACHS = {"up": [round(2.5 + 0.2 * i, 2) for i in range(5)]
                + [round(3.35 + 0.05 * i, 2) for i in range(6)],
          "down": [2.5, 2.4, 2.3, 2.2] + [round(2.15 - 0.05 * i, 2) for i in range(34)]}
 # The continuation's smallest Mach step: below it a direction ends where it failed.
@@ -78,6 +79,11 @@ def path_altitude_m(mach, q_pa=PATH_Q_PA):
 def design_inputs(definition):
     """The definition in the reference's design_inputs format (English units)."""
     d = definition
+    # pyCycle's mixer (designed_stream=1) takes the bypass stream at the bypass duct's exit,
+    # at that duct's design Mach number; the definition names the mixer's own.
+    if d["mixer_bypass_mach"] != d["ducts"]["bypass_duct"]["exit_mach"]:
+        raise SystemExit("mixer_bypass_mach differs from the bypass duct's exit Mach: "
+                         "pyCycle cannot build that cycle")
     ducts = {"inlet_duct": "inlet_duct", "splitter_core_duct": "core_duct",
              "lpc_duct": "lpc_duct", "hpt_duct": "hpt_duct", "lpt_duct": "lpt_duct",
              "bypass_duct": "bypass_duct", "mixer_duct": "mixer_duct"}
@@ -165,7 +171,7 @@ def sweep(inputs, direction, record):
     pyCycle stops: the Mach number its smallest step failed at, "converged": false."""
     problem = fresh_problem(inputs)
     t4 = inputs["T4_target_R"]
-    outputs = problem.model._outputs
+    outputs = lambda: problem.model._outputs  # made by the first run_model (final setup)
     rows = []
     solved = []  # (Mach, outputs) of the last two converged steps
     for target in MACHS[direction]:
@@ -174,10 +180,10 @@ def sweep(inputs, direction, record):
             mach = round(solved[-1][0] + step, 6) if solved else target
             if len(solved) == 2:
                 (m0, x0), (m1, x1) = solved
-                outputs.set_val(x1 + (x1 - x0) * (mach - m1) / (m1 - m0))
+                outputs().set_val(x1 + (x1 - x0) * (mach - m1) / (m1 - m0))
             row = sweeps.solve(problem, mach, path_altitude_m(mach) / FOOT, t4)
             if row["converged"]:
-                solved = (solved + [(mach, outputs.asarray(copy=True))])[-2:]
+                solved = (solved + [(mach, outputs().asarray(copy=True))])[-2:]
                 if mach == target:
                     break
                 step = target - mach
@@ -188,7 +194,7 @@ def sweep(inputs, direction, record):
                 rows.append(row)
                 record(rows)
                 return rows
-            outputs.set_val(solved[-1][1])
+            outputs().set_val(solved[-1][1])
             step /= 2
         row = with_speeds(problem, "OD", row)
         print(direction, row, flush=True)
@@ -205,12 +211,10 @@ MACHINE_SCALERS = {"fan": ("s_PR", "s_Wc", "s_eff", "s_Nc"), "lpc": ("s_PR", "s_
 BLEED_PORTS = {"lpt_cooling": "hpc.cool1", "hpt_cooling": "bld3.cool3"}
 
 
-def design_stations(inputs):
-    """The DESIGN point station by station (SI): Pt, Tt, W, Ps, Mach, area at every station
-    (pycycle_sweeps.DESIGN_STATIONS), the mixer's core entry (its static pressure against
-    the bypass stream's), the machines and the bleeds."""
-    problem = fresh_problem(inputs)
-    problem.run_model()
+def design_stations(problem):
+    """The solved DESIGN point station by station (SI): Pt, Tt, W, Ps, Mach, area at every
+    station (pycycle_sweeps.DESIGN_STATIONS), the mixer's core entry (its static pressure
+    against the bypass stream's), the machines and the bleeds."""
     value = lambda name, units=None: float(problem.get_val(f"DESIGN.{name}", units=units)[0])
     stations = [{"station": station, "port": port,
                  "Pt_Pa": value(f"{port}:tot:P", "Pa"), "Tt_K": value(f"{port}:tot:T", "K"),
@@ -227,7 +231,7 @@ def design_stations(inputs):
                      "Pt_Pa": value(f"{port}:tot:P", "Pa"), "Tt_K": value(f"{port}:tot:T", "K")}
               for name, port in BLEED_PORTS.items()}
     return {"what": "pyCycle on tbcc_turbofan.json, DESIGN point, every station "
-                    "(scripts/pycycle_highmach.py stations)",
+                    "(scripts/pycycle_highmach.py design)",
             "units": "SI", "residual_norm": float(problem.model.DESIGN._residuals.get_norm()),
             "stations": stations,
             "mixer_core_entry": {"Ps_Pa": value("mixer.Fl_I1_calc:stat:P", "Pa"),
@@ -255,12 +259,8 @@ def main():
                                      for row in out["points"]]} if "points" in out else {})}
         (OUT_DIR / name).write_text(json.dumps(out, indent=1, allow_nan=False))
 
-    for what in sys.argv[1:] or ["design", "stations", "up", "down"]:
-        if what == "stations":
-            out = design_stations(inputs)
-            print("stations", out, flush=True)
-            (OUT_DIR / "design_stations.json").write_text(json.dumps(out, indent=1))
-        elif what == "design":
+    for what in sys.argv[1:] or ["design", "up", "down"]:
+        if what == "design":
             problem = fresh_problem(inputs)
             start = time.perf_counter()
             problem.run_model()
@@ -275,6 +275,9 @@ def main():
             row["converged"] = bool(row["residual_norm"] < 1e-6)
             print("design", row, flush=True)
             write({**common, "what": "design point", "point": row}, "design.json")
+            stations = design_stations(problem)
+            print("stations", stations, flush=True)
+            (OUT_DIR / "design_stations.json").write_text(json.dumps(stations, indent=1))
         else:
             what_text = (f"Mach sweep {what} from the design Mach along the "
                          f"{PATH_Q_PA / 1000:.0f} kPa path at the design Tt4")
