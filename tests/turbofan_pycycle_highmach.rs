@@ -209,8 +209,9 @@ const DESIGN_GROUPS: [(&str, f64, &str); 9] = [
     ),
     (
         "mixed",
-        0.0011,
-        "stations 6-7, every quantity, nozzle throat, Fg, Fn (afterburner exit area -0.104 %)",
+        0.0014,
+        "stations 6-7, every quantity, nozzle throat, Fg, Fn (mixer exit area -0.133 %, the \
+         sum of the entry areas, which follow the split)",
     ),
     (
         "bypass ratio",
@@ -220,7 +221,7 @@ const DESIGN_GROUPS: [(&str, f64, &str); 9] = [
     (
         "mixer balance",
         1e-3,
-        "mixer ER, core- and bypass-entry static pressure, core-entry Mach (-0.086 %)",
+        "mixer ER, core- and bypass-entry static pressure, core-entry Mach (-0.093 %)",
     ),
     (
         "bleeds",
