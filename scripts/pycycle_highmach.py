@@ -10,10 +10,11 @@ sized by the definition's airflow (100 kg/s) at its design flight (Mach 2.5, 153
 geometric, given to pyCycle as the geopotential 15333 m) and Tt4 1800 K, afterburner unlit.
 
 Off design: a Mach sweep along the 50 kPa constant dynamic-pressure path (standard day,
-q0 = 0.7 p M^2, sea level where the path would be below it) at the design Tt4, recorded every
-0.05 (MACHS; 0.1 in Mach 2.2-2.5, 0.2 in 2.5-3.3) from the design point up to Mach 3.6 and down to 0.5, each direction on a
-freshly built problem, as a continuation (`sweep`: linear predictor, failed steps undone and
-halved). A point counts as converged when the off-design residual norm is below 1e-6; the
+q0 = 0.7 p M^2, sea level where the path would be below it), up at the design Tt4 and down
+at the definition's maximum-dry Tt4 (the design's above the theta break, Tt2 420 K near Mach
+2.2, falling with Tt2 below it: `max_dry_t4_r`), recorded every
+0.05 (MACHS; 0.1 in Mach 2.2-3.3) from the design point up to Mach 3.6 and down to 0.5, each direction on a
+freshly built problem, as a continuation (`sweep`: failed steps undone and halved). A point counts as converged when the off-design residual norm is below 1e-6; the
 first Mach number at which the smallest step does not converge ends its direction and is
 recorded with "converged": false -- that is where pyCycle stops.
 
@@ -40,11 +41,10 @@ OUT_DIR = reference.ROOT / "tests" / "data" / "pycycle_highmach"
 FOOT, LBM, RANKINE, HP = 0.3048, 0.45359237, 5.0 / 9.0, 745.69987158227022
 EARTH_RADIUS_M = 6356766.0  # US Standard Atmosphere 1976, for geometric -> geopotential
 PATH_Q_PA = 50000.0
-# The recorded Mach numbers of each direction: every 0.1 down to 2.2 and every 0.2 up to 3.3
-# (where the first runs converged in 0.1 steps; 0.2 to save time on the shared machine),
-# then every 0.05 to the end of the turbine leg (3.6) and down to 0.5; between two of them
-# the continuation steps adaptively (`sweep`).
-MACHS = {"up": [round(2.5 + 0.2 * i, 2) for i in range(5)]
+# The recorded Mach numbers of each direction: every 0.1 in Mach 2.2-3.3 (where the first
+# runs converged in 0.1 steps), then every 0.05 to the end of the turbine leg (3.6) and down
+# to 0.5; between two of them the continuation steps adaptively (`sweep`).
+MACHS = {"up": [round(2.5 + 0.1 * i, 2) for i in range(9)]
                + [round(3.35 + 0.05 * i, 2) for i in range(6)],
          "down": [2.5, 2.4, 2.3, 2.2] + [round(2.15 - 0.05 * i, 2) for i in range(34)]}
 # The continuation's smallest Mach step: below it a direction ends where it failed.
@@ -74,6 +74,28 @@ def path_altitude_m(mach, q_pa=PATH_Q_PA):
         mid = 0.5 * (low + high)
         low, high = (mid, high) if standard_pressure_pa(mid) > target else (low, mid)
     return 0.5 * (low + high)
+
+
+def max_dry_t4_r(definition, mach, altitude_m):
+    """The definition's maximum-dry Tt4 (R) at a flight point: Tt4,max dry, times Tt2 / Tt2,break
+    below the theta break (not below idle; src/turbofan/power.rs), with Tt2 = T0 (1 + 0.2 M^2)
+    of the standard day (the test reads the T4 recorded, so both codes run the same one)."""
+    schedule = definition["power_setting"]
+    t4 = schedule["max_dry_tt4_k"]
+    break_tt2 = schedule.get("max_dry_break_tt2_k")
+    if break_tt2 is not None:
+        tt2 = standard_temperature_k(altitude_m) * (1.0 + 0.2 * mach * mach)
+        t4 = max(t4 * min(tt2 / break_tt2, 1.0), schedule["idle_tt4_k"])
+    return t4 / RANKINE
+
+
+def standard_temperature_k(h):
+    """US Standard Atmosphere 1976 temperature at geopotential altitude h (0-32 km), K."""
+    if h <= 11000.0:
+        return 288.15 - 0.0065 * h
+    if h <= 20000.0:
+        return 216.65
+    return 216.65 + 0.001 * (h - 20000.0)
 
 
 def design_inputs(definition):
@@ -162,28 +184,27 @@ def fresh_problem(inputs):
     return problem
 
 
-def sweep(inputs, direction, record):
+def sweep(inputs, direction, record, t4_r):
     """The Mach sweep from the design Mach towards one end of the range (MACHS), a
-    continuation: each step starts from the last converged solution extrapolated linearly
-    along the path (every output of the problem), and a step that does not converge is
-    undone (the outputs restored) and halved, down to MIN_MACH_STEP; `record(rows)` after
-    every recorded point, so a sweep cut short keeps what it solved. The last row is where
-    pyCycle stops: the Mach number its smallest step failed at, "converged": false."""
+    continuation: each step starts from the last converged solution, and a step that does not
+    converge is undone (every output of the problem restored) and halved, down to
+    MIN_MACH_STEP; `record(rows)` after every recorded point, so a sweep cut short keeps what
+    it solved. The last row is where pyCycle stops: the Mach number its smallest step failed
+    at, "converged": false. (A linear predictor from the last two solutions was tried and
+    dropped: it pushed CEA's species amounts below their bounds, and with it the steps from
+    Mach 3.1 to 3.2 and 3.3 failed, where the first runs' 0.1 steps without it converged.)"""
     problem = fresh_problem(inputs)
-    t4 = inputs["T4_target_R"]
     outputs = lambda: problem.model._outputs  # made by the first run_model (final setup)
     rows = []
-    solved = []  # (Mach, outputs) of the last two converged steps
+    solved = None  # (Mach, outputs) of the last converged step
     for target in MACHS[direction]:
-        step = target - solved[-1][0] if solved else 0.0
+        step = target - solved[0] if solved else 0.0
         while True:
-            mach = round(solved[-1][0] + step, 6) if solved else target
-            if len(solved) == 2:
-                (m0, x0), (m1, x1) = solved
-                outputs().set_val(x1 + (x1 - x0) * (mach - m1) / (m1 - m0))
-            row = sweeps.solve(problem, mach, path_altitude_m(mach) / FOOT, t4)
+            mach = round(solved[0] + step, 6) if solved else target
+            altitude = path_altitude_m(mach)
+            row = sweeps.solve(problem, mach, altitude / FOOT, t4_r(mach, altitude))
             if row["converged"]:
-                solved = (solved + [(mach, outputs().asarray(copy=True))])[-2:]
+                solved = (mach, outputs().asarray(copy=True))
                 if mach == target:
                     break
                 step = target - mach
@@ -194,7 +215,7 @@ def sweep(inputs, direction, record):
                 rows.append(row)
                 record(rows)
                 return rows
-            outputs().set_val(solved[-1][1])
+            outputs().set_val(solved[1])
             step /= 2
         row = with_speeds(problem, "OD", row)
         print(direction, row, flush=True)
@@ -248,7 +269,8 @@ def main():
     reference.ensure_pycycle()
     import os
     os.chdir(reference.ROOT / "target")  # OpenMDAO writes its report folders to the cwd
-    inputs = design_inputs(json.loads(DEFINITION.read_text()))
+    definition = json.loads(DEFINITION.read_text())
+    inputs = design_inputs(definition)
     OUT_DIR.mkdir(parents=True, exist_ok=True)
     common = {"definition": "resources/engines/tbcc_turbofan.json",
               "units": "pyCycle's English units (lbf, lbm/s, R, ft geopotential, rpm)"}
@@ -279,10 +301,16 @@ def main():
             print("stations", stations, flush=True)
             (OUT_DIR / "design_stations.json").write_text(json.dumps(stations, indent=1))
         else:
+            # Up: the design Tt4 (above the theta break maximum dry is the design's). Down:
+            # maximum dry, which follows Tt2 below the break.
+            t4_r = ((lambda mach, altitude: inputs["T4_target_R"]) if what == "up" else
+                    (lambda mach, altitude: max_dry_t4_r(definition, mach, altitude)))
             what_text = (f"Mach sweep {what} from the design Mach along the "
-                         f"{PATH_Q_PA / 1000:.0f} kPa path at the design Tt4")
+                         f"{PATH_Q_PA / 1000:.0f} kPa path at "
+                         + ("the design Tt4" if what == "up" else "the maximum-dry Tt4"))
             sweep(inputs, what, lambda rows: write(
-                {**common, "what": what_text, "points": rows}, f"mach_50kPa_{what}.json"))
+                {**common, "what": what_text, "points": rows}, f"mach_50kPa_{what}.json"),
+                t4_r)
 
 
 if __name__ == "__main__":

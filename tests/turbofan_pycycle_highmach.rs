@@ -1,12 +1,13 @@
 //! The high-Mach TBCC turbofan (`tbcc_turbofan.json`, issue 12 part 3) against NASA pyCycle
 //! running the same cycle (tests/data/pycycle_highmach/, made by
 //! scripts/pycycle_highmach.py: same maps, design point, losses and efficiencies; CEA
-//! equilibrium thermodynamics): the design point and the Mach sweep along the 50 kPa path
-//! at the design Tt4, with frozen and with equilibrium burner chemistry and with the
-//! definition's monotone-cubic and pyCycle's multilinear map interpolation. Tables the
-//! deviation per quantity (net thrust, fuel flow, airflow, OPR, bypass ratio, N1, N2) and
-//! asserts the bounds below; the design point is also compared station by station. Points pyCycle did not converge are left out and named (the
-//! first of them is where pyCycle stops). `cargo test --release --test
+//! equilibrium thermodynamics): the design point, station by station, and the Mach sweep
+//! along the 50 kPa path (up at the design Tt4, down at the maximum-dry Tt4), with frozen
+//! and with equilibrium burner chemistry and with the definition's monotone-cubic and
+//! pyCycle's slinear (`Multilinear`) map interpolation. Tables the deviation per quantity
+//! (net thrust, fuel flow, airflow, OPR, bypass ratio, N1, N2) and asserts the bounds
+//! below. Points pyCycle did not converge are left out and named (the last of each
+//! direction is where pyCycle stops). `cargo test --release --test
 //! turbofan_pycycle_highmach -- --nocapture`.
 
 use serde_json::Value;
