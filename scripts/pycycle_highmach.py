@@ -22,8 +22,9 @@ recorded with "converged": false -- that is where pyCycle stops.
                                                                 point on the shared machine)
 
 Run with a Python that has om-pycycle 4.4.0 and numpy<2.4 (else it makes target/pycycle-venv,
-as pycycle_reference.py does). Last run: pyCycle converges from Mach 2.2 to 3.35 and stops at
-2.15 and 3.4.
+as pycycle_reference.py does). Last run (bypass at Mach 0.35): pyCycle converges from Mach
+2.2 to 3.1; the steps to 3.15 / 3.2 and to 2.15 / 2.175 fail (the halving was cut at the
+session's deadline there).
 """
 
 import json
@@ -191,8 +192,7 @@ def sweep(inputs, direction, record, t4_r):
     MIN_MACH_STEP; `record(rows)` after every recorded point, so a sweep cut short keeps what
     it solved. The last row is where pyCycle stops: the Mach number its smallest step failed
     at, "converged": false. (A linear predictor from the last two solutions was tried and
-    dropped: it pushed CEA's species amounts below their bounds, and with it the steps from
-    Mach 3.1 to 3.2 and 3.3 failed, where the first runs' 0.1 steps without it converged.)"""
+    dropped: it pushed CEA's species amounts below their bounds.)"""
     problem = fresh_problem(inputs)
     outputs = lambda: problem.model._outputs  # made by the first run_model (final setup)
     rows = []

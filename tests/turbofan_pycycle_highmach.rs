@@ -29,21 +29,21 @@ const QUANTITIES: [&str; 7] = ["Fn", "Wfuel", "W", "OPR", "BPR", "N1", "N2"];
 const BOUNDS: [(MapInterpolation, [f64; 7]); 2] = [
     (
         MapInterpolation::MonotoneCubic,
-        [0.0051, 0.018, 0.004, 0.0095, 0.054, 0.0079, 0.0016],
+        [0.006, 0.0175, 0.0031, 0.0065, 0.056, 0.0035, 0.0009],
     ),
     (
         MapInterpolation::Multilinear,
-        [0.0011, 0.0148, 0.0029, 0.0065, 0.049, 0.005, 0.0012],
+        [0.002, 0.0136, 0.0053, 0.0029, 0.0495, 0.002, 0.0002],
     ),
 ];
 const BOUND_REASONS: &str = "the measured worst case rounded up. At design the bypass \
     ratio is 4.9 % below pyCycle's because our turbines expand the burner's products frozen \
     and pyCycle's CEA gas recombines as it expands (HPT pressure ratio +0.22 %, exit Tt \
     -0.45 %; the LPT's specific work -0.8 %, which the LP balance at a bypass ratio of 0.36 \
-    turns into +1.3 % core flow and fuel): scripts/pycycle_highmach_turbines.py. Off design \
-    the rest stays within 0.3 % airflow and 0.7 % OPR with pyCycle's maps; with the \
-    definition's monotone-cubic maps (design map points between map lines) OPR and N1 drift \
-    up to 0.9 % and 0.8 %";
+    turns into +1.3 % core flow and fuel): scripts/pycycle_highmach_turbines.py. Along the \
+    path (Mach 2.2-3.1, where pyCycle converges) the rest stays within 0.19 % thrust, 0.52 % \
+    airflow and 0.28 % OPR with pyCycle's maps; with the definition's monotone-cubic maps \
+    (design map points between map lines) thrust, OPR and N1 reach 0.56, 0.63 and 0.34 %";
 
 fn data(name: &str) -> Value {
     let path = format!(
