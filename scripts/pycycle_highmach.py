@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Makes tests/data/pycycle_highmach/{design,mach_50kPa_up,mach_50kPa_down}.json: pyCycle on the
+"""Makes tests/data/pycycle_highmach/{design,design_stations,mach_50kPa_up,mach_50kPa_down}.json: pyCycle on the
 high-Mach TBCC turbofan resources/engines/tbcc_turbofan.json (issue 12, part 3).
 
 The cycle is pyCycle's mixed-flow turbofan as scripts/pycycle_reference.py builds it (same
@@ -10,18 +10,21 @@ sized by the definition's airflow (100 kg/s) at its design flight (Mach 2.5, 153
 geometric, given to pyCycle as the geopotential 15333 m) and Tt4 1800 K, afterburner unlit.
 
 Off design: a Mach sweep along the 50 kPa constant dynamic-pressure path (standard day,
-q0 = 0.7 p M^2, sea level where the path would be below it) at the design Tt4, in continuation
-steps (MACHS) from the design point up to Mach 3.6 and down to 0.5, each direction on a
-freshly built problem. A point counts as converged when the off-design residual norm is below
-1e-6; the first point that does not converge ends its direction (pyCycle does not recover
-from a failed Newton) and is recorded with "converged": false -- that is where pyCycle stops.
+q0 = 0.7 p M^2, sea level where the path would be below it), up at the design Tt4 and down
+at the definition's maximum-dry Tt4 (the design's above the theta break, Tt2 420 K near Mach
+2.2, falling with Tt2 below it: `max_dry_t4_r`), recorded every
+0.05 (MACHS; 0.1 in Mach 2.2-3.3) from the design point up to Mach 3.6 and down to 0.5, each direction on a
+freshly built problem, as a continuation (`sweep`: failed steps undone and halved). A point counts as converged when the off-design residual norm is below 1e-6; the
+first Mach number at which the smallest step does not converge ends its direction and is
+recorded with "converged": false -- that is where pyCycle stops.
 
     python3 scripts/pycycle_highmach.py [design|up|down ...]   (all by default; 35-150 s per
                                                                 point on the shared machine)
 
 Run with a Python that has om-pycycle 4.4.0 and numpy<2.4 (else it makes target/pycycle-venv,
-as pycycle_reference.py does). Last run: pyCycle converges from Mach 2.2 to 3.35 and stops at
-2.15 and 3.4.
+as pycycle_reference.py does). Last run (bypass at Mach 0.35): pyCycle converges from Mach
+2.2 to 3.1; the steps to 3.15 / 3.2 and to 2.15 / 2.175 fail (the halving was cut at the
+session's deadline there).
 """
 
 import json
@@ -39,11 +42,14 @@ OUT_DIR = reference.ROOT / "tests" / "data" / "pycycle_highmach"
 FOOT, LBM, RANKINE, HP = 0.3048, 0.45359237, 5.0 / 9.0, 745.69987158227022
 EARTH_RADIUS_M = 6356766.0  # US Standard Atmosphere 1976, for geometric -> geopotential
 PATH_Q_PA = 50000.0
-# Continuation steps from the design Mach: 0.1, and 0.05 above Mach 3.3 and below 2.2 (where
-# runs in 0.1 steps stopped, at 3.4 and 2.1).
+# The recorded Mach numbers of each direction: every 0.1 in Mach 2.2-3.3 (where the first
+# runs converged in 0.1 steps), then every 0.05 to the end of the turbine leg (3.6) and down
+# to 0.5; between two of them the continuation steps adaptively (`sweep`).
 MACHS = {"up": [round(2.5 + 0.1 * i, 2) for i in range(9)]
                + [round(3.35 + 0.05 * i, 2) for i in range(6)],
          "down": [2.5, 2.4, 2.3, 2.2] + [round(2.15 - 0.05 * i, 2) for i in range(34)]}
+# The continuation's smallest Mach step: below it a direction ends where it failed.
+MIN_MACH_STEP = 0.05 / 16
 
 
 def geopotential_m(geometric_m):
@@ -71,9 +77,36 @@ def path_altitude_m(mach, q_pa=PATH_Q_PA):
     return 0.5 * (low + high)
 
 
+def max_dry_t4_r(definition, mach, altitude_m):
+    """The definition's maximum-dry Tt4 (R) at a flight point: Tt4,max dry, times Tt2 / Tt2,break
+    below the theta break (not below idle; src/turbofan/power.rs), with Tt2 = T0 (1 + 0.2 M^2)
+    of the standard day (the test reads the T4 recorded, so both codes run the same one)."""
+    schedule = definition["power_setting"]
+    t4 = schedule["max_dry_tt4_k"]
+    break_tt2 = schedule.get("max_dry_break_tt2_k")
+    if break_tt2 is not None:
+        tt2 = standard_temperature_k(altitude_m) * (1.0 + 0.2 * mach * mach)
+        t4 = max(t4 * min(tt2 / break_tt2, 1.0), schedule["idle_tt4_k"])
+    return t4 / RANKINE
+
+
+def standard_temperature_k(h):
+    """US Standard Atmosphere 1976 temperature at geopotential altitude h (0-32 km), K."""
+    if h <= 11000.0:
+        return 288.15 - 0.0065 * h
+    if h <= 20000.0:
+        return 216.65
+    return 216.65 + 0.001 * (h - 20000.0)
+
+
 def design_inputs(definition):
     """The definition in the reference's design_inputs format (English units)."""
     d = definition
+    # pyCycle's mixer (designed_stream=1) takes the bypass stream at the bypass duct's exit,
+    # at that duct's design Mach number; the definition names the mixer's own.
+    if d["mixer_bypass_mach"] != d["ducts"]["bypass_duct"]["exit_mach"]:
+        raise SystemExit("mixer_bypass_mach differs from the bypass duct's exit Mach: "
+                         "pyCycle cannot build that cycle")
     ducts = {"inlet_duct": "inlet_duct", "splitter_core_duct": "core_duct",
              "lpc_duct": "lpc_duct", "hpt_duct": "hpt_duct", "lpt_duct": "lpt_duct",
              "bypass_duct": "bypass_duct", "mixer_duct": "mixer_duct"}
@@ -152,29 +185,92 @@ def fresh_problem(inputs):
     return problem
 
 
-def sweep(inputs, direction, record):
-    """The Mach sweep from the design Mach towards one end of the range (MACHS); `record(rows)`
-    after every point, so a sweep cut short keeps what it solved."""
+def sweep(inputs, direction, record, t4_r):
+    """The Mach sweep from the design Mach towards one end of the range (MACHS), a
+    continuation: each step starts from the last converged solution, and a step that does not
+    converge is undone (every output of the problem restored) and halved, down to
+    MIN_MACH_STEP; `record(rows)` after every recorded point, so a sweep cut short keeps what
+    it solved. The last row is where pyCycle stops: the Mach number its smallest step failed
+    at, "converged": false. (A linear predictor from the last two solutions was tried and
+    dropped: it pushed CEA's species amounts below their bounds.)"""
     problem = fresh_problem(inputs)
-    t4 = inputs["T4_target_R"]
-    design_mach = inputs["MN"]
+    outputs = lambda: problem.model._outputs  # made by the first run_model (final setup)
     rows = []
-    for mach in MACHS[direction]:
-        row = sweeps.solve(problem, mach, path_altitude_m(mach) / FOOT, t4)
-        row = with_speeds(problem, "OD", row) if row["converged"] else row
+    solved = None  # (Mach, outputs) of the last converged step
+    for target in MACHS[direction]:
+        step = target - solved[0] if solved else 0.0
+        while True:
+            mach = round(solved[0] + step, 6) if solved else target
+            altitude = path_altitude_m(mach)
+            row = sweeps.solve(problem, mach, altitude / FOOT, t4_r(mach, altitude))
+            if row["converged"]:
+                solved = (mach, outputs().asarray(copy=True))
+                if mach == target:
+                    break
+                step = target - mach
+                continue
+            print(direction, "not converged", row, flush=True)
+            if not solved or abs(step) / 2 < MIN_MACH_STEP:
+                row["smallest_step"] = step
+                rows.append(row)
+                record(rows)
+                return rows
+            outputs().set_val(solved[1])
+            step /= 2
+        row = with_speeds(problem, "OD", row)
         print(direction, row, flush=True)
         rows.append(row)
         record(rows)
-        if not row["converged"]:
-            break
     return rows
+
+
+# The design-point quantities beside the stations: per machine its pressure ratio,
+# efficiency, shaft power and map scalers (pyCycle's s_* outputs), per bleed its flow.
+MACHINE_SCALERS = {"fan": ("s_PR", "s_Wc", "s_eff", "s_Nc"), "lpc": ("s_PR", "s_Wc", "s_eff", "s_Nc"),
+                   "hpc": ("s_PR", "s_Wc", "s_eff", "s_Nc"), "hpt": ("s_PR", "s_Wp", "s_eff", "s_Np"),
+                   "lpt": ("s_PR", "s_Wp", "s_eff", "s_Np")}
+BLEED_PORTS = {"lpt_cooling": "hpc.cool1", "hpt_cooling": "bld3.cool3"}
+
+
+def design_stations(problem):
+    """The solved DESIGN point station by station (SI): Pt, Tt, W, Ps, Mach, area at every
+    station (pycycle_sweeps.DESIGN_STATIONS), the mixer's core entry (its static pressure
+    against the bypass stream's), the machines and the bleeds."""
+    value = lambda name, units=None: float(problem.get_val(f"DESIGN.{name}", units=units)[0])
+    stations = [{"station": station, "port": port,
+                 "Pt_Pa": value(f"{port}:tot:P", "Pa"), "Tt_K": value(f"{port}:tot:T", "K"),
+                 "W_kg_s": value(f"{port}:stat:W", "kg/s"),
+                 "Ps_Pa": value(f"{port}:stat:P", "Pa"), "MN": value(f"{port}:stat:MN"),
+                 "area_m2": None if port == "fc.Fl_O" else value(f"{port}:stat:area", "m**2")}
+                for station, port in sweeps.DESIGN_STATIONS]
+    machines = {}
+    for machine, scalers in MACHINE_SCALERS.items():
+        machines[machine] = {"PR": value(f"{machine}.PR"), "eff": value(f"{machine}.eff"),
+                             "power_W": value(f"{machine}.power", "W"),
+                             **{s: value(f"{machine}.{s}") for s in scalers}}
+    bleeds = {name: {"W_kg_s": value(f"{port}:stat:W", "kg/s"),
+                     "Pt_Pa": value(f"{port}:tot:P", "Pa"), "Tt_K": value(f"{port}:tot:T", "K")}
+              for name, port in BLEED_PORTS.items()}
+    return {"what": "pyCycle on tbcc_turbofan.json, DESIGN point, every station "
+                    "(scripts/pycycle_highmach.py design)",
+            "units": "SI", "residual_norm": float(problem.model.DESIGN._residuals.get_norm()),
+            "stations": stations,
+            "mixer_core_entry": {"Ps_Pa": value("mixer.Fl_I1_calc:stat:P", "Pa"),
+                                 "MN": value("mixer.Fl_I1_calc:stat:MN"),
+                                 "area_m2": value("mixer.Fl_I1_calc:stat:area", "m**2")},
+            "mixer_ER": value("mixer.ER"), "BPR": value("balance.BPR"),
+            "machines": machines, "bleeds": bleeds,
+            "burner_FAR": value("burner.Fl_I:FAR"), "Wfuel_kg_s": value("perf.Wfuel", "kg/s"),
+            "nozzle_throat_area_m2": value("mixed_nozz.Throat:stat:area", "m**2"),
+            "Fg_N": value("perf.Fg", "N"), "Fn_N": value("perf.Fn", "N")}
 
 
 def main():
     reference.ensure_pycycle()
     import os
     os.chdir(reference.ROOT / "target")  # OpenMDAO writes its report folders to the cwd
-    inputs = design_inputs(json.loads(DEFINITION.read_text()))
+    definition = json.loads(DEFINITION.read_text())
+    inputs = design_inputs(definition)
     OUT_DIR.mkdir(parents=True, exist_ok=True)
     common = {"definition": "resources/engines/tbcc_turbofan.json",
               "units": "pyCycle's English units (lbf, lbm/s, R, ft geopotential, rpm)"}
@@ -201,11 +297,20 @@ def main():
             row["converged"] = bool(row["residual_norm"] < 1e-6)
             print("design", row, flush=True)
             write({**common, "what": "design point", "point": row}, "design.json")
+            stations = design_stations(problem)
+            print("stations", stations, flush=True)
+            (OUT_DIR / "design_stations.json").write_text(json.dumps(stations, indent=1))
         else:
+            # Up: the design Tt4 (above the theta break maximum dry is the design's). Down:
+            # maximum dry, which follows Tt2 below the break.
+            t4_r = ((lambda mach, altitude: inputs["T4_target_R"]) if what == "up" else
+                    (lambda mach, altitude: max_dry_t4_r(definition, mach, altitude)))
             what_text = (f"Mach sweep {what} from the design Mach along the "
-                         f"{PATH_Q_PA / 1000:.0f} kPa path at the design Tt4")
+                         f"{PATH_Q_PA / 1000:.0f} kPa path at "
+                         + ("the design Tt4" if what == "up" else "the maximum-dry Tt4"))
             sweep(inputs, what, lambda rows: write(
-                {**common, "what": what_text, "points": rows}, f"mach_50kPa_{what}.json"))
+                {**common, "what": what_text, "points": rows}, f"mach_50kPa_{what}.json"),
+                t4_r)
 
 
 if __name__ == "__main__":
