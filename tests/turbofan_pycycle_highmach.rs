@@ -29,21 +29,20 @@ const QUANTITIES: [&str; 7] = ["Fn", "Wfuel", "W", "OPR", "BPR", "N1", "N2"];
 const BOUNDS: [(MapInterpolation, [f64; 7]); 2] = [
     (
         MapInterpolation::MonotoneCubic,
-        [0.006, 0.0175, 0.0031, 0.0065, 0.056, 0.0035, 0.0009],
+        [0.0063, 0.0065, 0.0028, 0.0053, 0.0172, 0.0031, 0.0006],
     ),
     (
         MapInterpolation::Multilinear,
-        [0.002, 0.0136, 0.0053, 0.0029, 0.0495, 0.002, 0.0002],
+        [0.0029, 0.0032, 0.0048, 0.0035, 0.0124, 0.0031, 0.0005],
     ),
 ];
-const BOUND_REASONS: &str = "the measured worst case rounded up. At design the bypass \
-    ratio is 4.9 % below pyCycle's because our turbines expand the burner's products frozen \
-    and pyCycle's CEA gas recombines as it expands (HPT pressure ratio +0.22 %, exit Tt \
-    -0.45 %; the LPT's specific work -0.8 %, which the LP balance at a bypass ratio of 0.36 \
-    turns into +1.3 % core flow and fuel): scripts/pycycle_highmach_turbines.py. Along the \
-    path (Mach 2.2-3.1, where pyCycle converges) the rest stays within 0.19 % thrust, 0.52 % \
-    airflow and 0.28 % OPR with pyCycle's maps; with the definition's monotone-cubic maps \
-    (design map points between map lines) thrust, OPR and N1 reach 0.56, 0.63 and 0.34 %";
+const BOUND_REASONS: &str = "the measured worst case rounded up. With the turbines expanding \
+    at equilibrium (eq-turbine) the design bypass ratio is +0.17 % of pyCycle's (it was -4.9 % \
+    with frozen turbines: HPT pressure ratio +0.22 %, the LPT's specific work -0.8 %, which the \
+    LP balance at a bypass ratio of 0.36 turned into +1.3 % core flow and fuel), fuel flow \
+    -0.08 %. Along the path (Mach 2.2-3.1, where pyCycle converges) the largest deviations are \
+    at its low end, Mach 2.2 (Fn -0.62 %, Wfuel -0.64 %, bypass ratio +1.71 % with the \
+    definition's monotone-cubic maps; with pyCycle's slinear maps 0.28, 0.31 and 1.23 %)";
 
 fn data(name: &str) -> Value {
     let path = format!(
