@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TbccEngine" guid="{138b970b-9b66-7287-1044-a5e832136030}" description="Turbine-based combined-cycle engine (parallel turbofan and ramjet sharing a mixed-compression inlet and a nozzle): installed performance for vehicle trajectory simulation" version="0.1.0" generationTool="tbcc FMI export layer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TbccEngine" guid="{3fed603d-bc22-43dc-380a-45c830b9a689}" description="Turbine-based combined-cycle engine (parallel turbofan and ramjet sharing a mixed-compression inlet and a nozzle): installed performance for vehicle trajectory simulation" version="0.1.0" generationTool="tbcc FMI export layer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TbccEngine" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -190,7 +190,7 @@
     <ScalarVariable name="airflow.bleed" valueReference="36" description="Boundary-layer bleed air" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="airflow.bypass" valueReference="37" description="Air dumped by the bypass doors" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="airflow.bypass" valueReference="37" description="Air the inlet bypasses overboard: through its bypass doors and, while the terminal shock stands inside the cowl near restart, its throat stability bypass" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/s"/>
     </ScalarVariable>
     <ScalarVariable name="fuel.massFlow" valueReference="38" description="Total fuel flow" causality="output" variability="continuous" initial="calculated">

@@ -62,7 +62,7 @@ fmi_export::variable_table! {
         AirflowRamjet => Variable::real("airflow.ramjet", "Air through the ramjet").output().unit("kg/s"),
         AirflowSpilled => Variable::real("airflow.spilled", "Air spilled ahead of the cowl lip").output().unit("kg/s"),
         AirflowBleed => Variable::real("airflow.bleed", "Boundary-layer bleed air").output().unit("kg/s"),
-        AirflowBypass => Variable::real("airflow.bypass", "Air dumped by the bypass doors").output().unit("kg/s"),
+        AirflowBypass => Variable::real("airflow.bypass", "Air the inlet bypasses overboard: through its bypass doors and, while the terminal shock stands inside the cowl near restart, its throat stability bypass").output().unit("kg/s"),
         FuelMassFlow => Variable::real("fuel.massFlow", "Total fuel flow").output().unit("kg/s"),
         FuelTurbofan => Variable::real("fuel.turbofan", "Turbofan fuel flow (main burner and afterburner)").output().unit("kg/s"),
         FuelRamjet => Variable::real("fuel.ramjet", "Ramjet fuel flow").output().unit("kg/s"),
