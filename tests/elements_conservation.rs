@@ -300,7 +300,8 @@ fn nonphysical_inputs_are_errors_not_panics() {
     // Bypass static pressure cannot reach the core's: mixer design fails cleanly.
     let core = products(0.025, 16.0, 120_000.0, 1000.0);
     assert!(mixer::design(&model, &core, &air(38.0, 80_000.0, 420.0), 0.45).is_err());
-    // Far too little bypass area: the bypass stream chokes, an error.
+    // Far too little bypass area: the bypass entry chokes and the mixed flow with it,
+    // an error.
     let d = mixer::design(&model, &core, &air(38.0, 114_000.0, 420.0), 0.45).unwrap();
     let squeezed = mixer::MixerAreas {
         core: d.core.area,

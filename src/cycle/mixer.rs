@@ -29,8 +29,31 @@
 //! ([`design_to_bypass_mach`], pycycle/elements/mixer.py, om-pycycle 4.4.0);
 //! [`design`] is the other choice (`designed_stream = 2`). Off-design: both areas
 //! are fixed, each stream's static state follows from its area, and the static-pressure
-//! mismatch `(p_core - p_bypass)/p_core` is the residual the cycle drives to zero (in
+//! mismatch `b = (p_core - p_bypass)/p_core` is the residual the cycle drives to zero (in
 //! pyCycle through the bypass ratio).
+//!
+//! Choked entry: a stream whose flow reaches the sonic flow of its entry area,
+//! `W* = A rho* V*`, enters at Mach 1 and its area fixes its flow (continuity at the
+//! sonic state); it cannot expand further in its convergent chute, so its static
+//! pressure `p*` stays at or above the other stream's and the static-pressure balance
+//! becomes an inequality (the regime of a constant-area ejector with a choked primary).
+//! This is each stream choking in its own entry area; the compound choking of the two
+//! streams together, which can set in with both below Mach 1 (Bernstein, Heiser &
+//! Hevenor, "Compound-compressible nozzle flow", J. Appl. Mech. 34(3) 548-554, 1967), is
+//! not modelled. Mass, energy and impulse are conserved as before, each stream with the
+//! impulse `p A + W V` of its own entry state. With the
+//! flow margins `a = 1 - W/W*` of the two entries the residual is
+//!
+//! ```text
+//! r = max(min(b, a_core), -a_bypass)
+//! ```
+//!
+//! zero exactly when both entries are subsonic and `b = 0`, or the core is choked
+//! (`a_core = 0`) with `p_core >= p_bypass`, or the bypass is choked with
+//! `p_bypass >= p_core`; continuous, and equal to `b` wherever `b` lies between the
+//! margins (every unchoked solution and its neighbourhood). A flow above an entry's
+//! sonic flow (a Newton iterate, never a solution: its residual is nonzero) is taken at
+//! the sonic state, so the residual continues through the choke.
 //!
 //! Chemistry: the energy balance is on the streams' sensible total enthalpies, one scale
 //! for frozen and equilibrium stations; the mixed stream carries the gas model's
@@ -57,6 +80,16 @@ pub struct MixerAreas {
     pub bypass: f64,
 }
 
+/// Choke margins 1 - W/W* of the mixer's entries (0: choked; below 0: a flow above the
+/// entry's sonic flow, taken at the sonic state).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ChokeMargins {
+    /// Core entry.
+    pub core: f64,
+    /// Bypass entry.
+    pub bypass: f64,
+}
+
 /// Operating state of a mixer.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MixerSolution {
@@ -66,8 +99,12 @@ pub struct MixerSolution {
     pub core: SizedStation,
     /// Bypass inlet with its static state.
     pub bypass: SizedStation,
-    /// Static-pressure mismatch (p_core - p_bypass)/p_core (0 at design).
+    /// Static-pressure balance of the entries, 0 at a solution: the mismatch
+    /// (p_core - p_bypass)/p_core (0 at design), limited by the entries' choke margins
+    /// (module documentation).
     pub static_pressure_residual: f64,
+    /// Choke margins 1 - W/W* of the core and bypass entries.
+    pub choke_margins: ChokeMargins,
     /// Extraction ratio Pt_core / Pt_bypass (pyCycle's mixer ER).
     pub extraction_ratio: f64,
 }
@@ -129,7 +166,7 @@ pub fn design(
 ) -> GasResult<MixerSolution> {
     let core = SizedStation::at_mach(*core, core_mach)?;
     let bypass = at_static_pressure_of(&core, bypass)?;
-    mix(model, core, bypass)
+    mix_sized(model, core, bypass)
 }
 
 /// Design: bypass at `bypass_mach` sets the static pressure; the core area matches it
@@ -142,7 +179,7 @@ pub fn design_to_bypass_mach(
 ) -> GasResult<MixerSolution> {
     let bypass = SizedStation::at_mach(*bypass, bypass_mach)?;
     let core = at_static_pressure_of(&bypass, core)?;
-    mix(model, core, bypass)
+    mix_sized(model, core, bypass)
 }
 
 /// `stream` in the area that passes its flow at `sized`'s static pressure.
@@ -155,6 +192,29 @@ fn at_static_pressure_of(sized: &SizedStation, stream: &FlowStation) -> GasResul
     })
 }
 
+/// Choke margin 1 - W/W* of `stream` in `area` (m^2), whose sonic mass flux is
+/// `sonic_mass_flux` (kg/(s m^2)).
+fn choke_margin(stream: &FlowStation, area: f64, sonic_mass_flux: f64) -> f64 {
+    1.0 - stream.mass_flow() / (area * sonic_mass_flux)
+}
+
+/// `stream` in its fixed entry `area` (m^2) with its choke margin: the subsonic static
+/// state below the sonic flow, the sonic state at and above it.
+fn entry_in_area(stream: &FlowStation, area: f64) -> GasResult<(SizedStation, f64)> {
+    let sonic = stream.sonic_state()?;
+    let margin = choke_margin(stream, area, sonic.mass_flux);
+    let station = if margin > 0.0 {
+        SizedStation::in_area(*stream, area)?
+    } else {
+        SizedStation {
+            total: *stream,
+            area,
+            static_state: Some(sonic),
+        }
+    };
+    Ok((station, margin))
+}
+
 /// Off-design in the design inlet areas.
 pub fn off_design(
     model: &GasModel,
@@ -162,14 +222,41 @@ pub fn off_design(
     bypass: &FlowStation,
     areas: &MixerAreas,
 ) -> GasResult<MixerSolution> {
+    let (core, core_margin) = entry_in_area(core, areas.core)?;
+    let (bypass, bypass_margin) = entry_in_area(bypass, areas.bypass)?;
     mix(
         model,
-        SizedStation::in_area(*core, areas.core)?,
-        SizedStation::in_area(*bypass, areas.bypass)?,
+        core,
+        bypass,
+        ChokeMargins {
+            core: core_margin,
+            bypass: bypass_margin,
+        },
     )
 }
 
-fn mix(model: &GasModel, core: SizedStation, bypass: SizedStation) -> GasResult<MixerSolution> {
+/// The design's mixing: entries sized subsonic, their margins from their sonic flux.
+fn mix_sized(
+    model: &GasModel,
+    core: SizedStation,
+    bypass: SizedStation,
+) -> GasResult<MixerSolution> {
+    let margin = |s: &SizedStation| -> GasResult<f64> {
+        Ok(choke_margin(&s.total, s.area, s.total.choked_mass_flux()?))
+    };
+    let margins = ChokeMargins {
+        core: margin(&core)?,
+        bypass: margin(&bypass)?,
+    };
+    mix(model, core, bypass, margins)
+}
+
+fn mix(
+    model: &GasModel,
+    core: SizedStation,
+    bypass: SizedStation,
+    choke_margins: ChokeMargins,
+) -> GasResult<MixerSolution> {
     let gas = merged_gas(model, [&core.total, &bypass.total])?;
     let mass_flow = core.total.mass_flow() + bypass.total.mass_flow();
     let enthalpy = (core.total.mass_flow() * core.total.total_enthalpy()
@@ -189,9 +276,11 @@ fn mix(model: &GasModel, core: SizedStation, bypass: SizedStation) -> GasResult<
         impulse(&core)? + impulse(&bypass)?,
     )?;
     let core_pressure = core.statics()?.pressure;
+    let mismatch = (core_pressure - bypass.statics()?.pressure) / core_pressure;
     Ok(MixerSolution {
         exit,
-        static_pressure_residual: (core_pressure - bypass.statics()?.pressure) / core_pressure,
+        static_pressure_residual: mismatch.min(choke_margins.core).max(-choke_margins.bypass),
+        choke_margins,
         extraction_ratio: core.total.total_pressure() / bypass.total.total_pressure(),
         core,
         bypass,
