@@ -1,13 +1,14 @@
 //! The mixed-flow turbofan against pyCycle's off-design sweeps (tests/data/pycycle_sweeps/,
 //! CEA equilibrium thermodynamics; issue 13, item 3) with frozen and with equilibrium
-//! chemistry (every station downstream of the burner at equilibrium), for the definition
-//! as it is and with pyCycle's own mixer sizing and map interpolant: tables the largest
-//! deviation per sweep and quantity (net thrust, fuel flow, airflow) and the design point
-//! station by station, and asserts the measured bounds. pyCycle's fuel
-//! enters at zero JANAF enthalpy; the definition reproduces that (sensible enthalpy
-//! +1.492 MJ/kg on the formation enthalpy of Jet-A(g)). Points pyCycle flags as not
-//! converged are left out and named. `cargo test --release --test turbofan_pycycle_sweeps
-//! -- --nocapture`.
+//! chemistry (every station downstream of the burner at equilibrium): the definition
+//! `pycycle_mixedflow.json` as it is (pyCycle's cycle: the bypass-sized mixer and slinear
+//! maps), and, to show what each of those choices is worth, with the mixer sized on its
+//! core stream or with monotone cubic maps instead. Tables the largest deviation per
+//! sweep and quantity (net thrust, fuel flow, airflow) and the design point station by
+//! station, and asserts the measured bounds. pyCycle's fuel enters at zero JANAF
+//! enthalpy; the definition reproduces that (sensible enthalpy +1.492 MJ/kg on the
+//! formation enthalpy of Jet-A(g)). Points pyCycle flags as not converged are left out
+//! and named. `cargo test --release --test turbofan_pycycle_sweeps -- --nocapture`.
 
 mod support;
 
@@ -24,42 +25,45 @@ const FOOT: f64 = 0.3048;
 /// How the model is set up for the comparison.
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Setup {
-    /// `pycycle_mixedflow.json` as it is: the mixer's core stream at its design Mach
-    /// number, monotone cubic maps (the choices that keep the envelope converging).
+    /// `pycycle_mixedflow.json` as it is: pyCycle's `Mixer(designed_stream=1)` (the
+    /// bypass stream at its design Mach number, the core area matched) and its `slinear`
+    /// map interpolant.
     Definition,
-    /// pyCycle's own choices on top: `Mixer(designed_stream=1)` (the bypass stream at
-    /// the design Mach number, the core area matched) and its `slinear` map interpolant.
-    PyCycleParity,
+    /// The mixer sized on its core stream instead (`designed_stream=2`; the definition
+    /// before this comparison was closed).
+    CoreSizedMixer,
+    /// The monotone cubic map interpolant instead of `slinear`.
+    MonotoneCubicMaps,
 }
 
 const SETUPS: [(Setup, Chemistry); 4] = [
     (Setup::Definition, Chemistry::Frozen),
     (Setup::Definition, Chemistry::Equilibrium),
-    (Setup::PyCycleParity, Chemistry::Frozen),
-    (Setup::PyCycleParity, Chemistry::Equilibrium),
+    (Setup::CoreSizedMixer, Chemistry::Equilibrium),
+    (Setup::MonotoneCubicMaps, Chemistry::Equilibrium),
 ];
 
 /// Largest |deviation| from the sweeps, net thrust, fuel flow, airflow, per entry of
-/// [`SETUPS`] (measured: docs/gas.md 9.7). With pyCycle's mixer sizing and map
-/// interpolant and equilibrium thermodynamics at every station the model meets pyCycle
-/// within 0.05 % everywhere. The definition as it is misses the 1 % at Mach 2.0 / 35
-/// kft by its core-sized mixer (design nozzle entry total pressure +0.69 %, throat
-/// 0.9 % small); pyCycle's sizing with the monotone cubic maps misses it at altitude
-/// 10 kft (+1.9 % Fn), where the operating point lies between map nodes and the two
-/// interpolants part.
+/// [`SETUPS`] (measured: docs/gas.md 9.7). The definition with equilibrium
+/// thermodynamics at every station meets pyCycle within 0.05 % everywhere (issue 13's
+/// 1 %). Each of its choices is needed: the core-sized mixer misses the 1 % at Mach 2.0
+/// / 35 kft (design nozzle entry total pressure +0.69 %, throat 0.9 % small), the cubic
+/// maps at altitude 10 kft (+1.9 % Fn), where the operating point lies between map nodes
+/// and the two interpolants part.
 const SWEEP_BOUNDS: [[f64; 3]; 4] = [
-    [0.01558, 0.01996, 0.00955],
-    [0.01391, 0.01321, 0.01281],
     [0.00384, 0.00767, 0.00593],
     [0.00018, 0.00041, 0.00013],
+    [0.02110, 0.01882, 0.01843],
+    [0.01869, 0.01185, 0.01223],
 ];
 
 fn engine(setup: Setup, chemistry: Chemistry) -> Turbofan {
     let mut definition = definition();
     definition.fuel.chemistry = chemistry;
-    if setup == Setup::PyCycleParity {
-        definition.mixer_bypass_mach = definition.mixer_core_mach.take();
-        definition.map_interpolation = MapInterpolation::Multilinear;
+    match setup {
+        Setup::Definition => {}
+        Setup::CoreSizedMixer => definition.mixer_core_mach = definition.mixer_bypass_mach.take(),
+        Setup::MonotoneCubicMaps => definition.map_interpolation = MapInterpolation::MonotoneCubic,
     }
     Turbofan::design(definition).unwrap()
 }
@@ -158,12 +162,13 @@ fn turbofan_with_equilibrium_chemistry_against_the_pycycle_sweeps() {
 /// total temperature and mass flow; and the total pressure from the mixer exit to the
 /// nozzle entry. Frozen, the turbines expand without recombination (LPT exit Tt -0.59 %)
 /// and the bypass ratio that meets the mixer's extraction ratio is 1 % lower (core flow
-/// +1.1 %); the core-sized mixer gives the nozzle entry +0.69 % total pressure, pyCycle's
-/// sizing +0.03 %. Equilibrium at every station with pyCycle's sizing: within 0.02 %.
+/// +1.1 %); with equilibrium at every station the definition is within 0.02 %. The
+/// core-sized mixer gives the nozzle entry +0.69 % total pressure; the map interpolant
+/// does not act at design (every map at its design node).
 const STATION_BOUNDS: [[f64; 4]; 4] = [
-    [0.00147, 0.00594, 0.00867, 0.00689],
-    [0.00015, 0.00017, 0.00244, 0.00666],
     [0.00147, 0.00594, 0.01092, 0.00033],
+    [0.00015, 0.00017, 0.00018, 0.00003],
+    [0.00015, 0.00017, 0.00244, 0.00666],
     [0.00015, 0.00017, 0.00018, 0.00003],
 ];
 
