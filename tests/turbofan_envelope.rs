@@ -1,18 +1,27 @@
-//! Robustness over the flight envelope: Mach 0 to 3, altitude 0 to 25 km, throttle
-//! idle to maximum dry, afterburner off and at maximum. Every point converges with
-//! finite performance or returns a named error (a quantity outside its range, an
-//! element limit, or a non-converged balance), never a panic or NaN. Warm starts from
-//! the previous point, continuation from the last converged point where that fails.
+//! Robustness over the flight envelope of `pycycle_mixedflow.json`: Mach 0 to 3,
+//! altitude 0 to 25 km, throttle idle to maximum dry, afterburner off and at maximum,
+//! frozen and equilibrium chemistry. Every point converges with finite performance or
+//! returns a named error (a quantity outside its range, an element limit, or a
+//! non-converged balance), never a panic or NaN. Warm starts from the previous point,
+//! continuation from the last converged point where that fails.
 
 mod support;
 
-use support::turbofan::engine;
+use support::turbofan::definition;
+use tbcc::gas::Chemistry;
 use tbcc::turbofan::definition::{AltitudeKind, FlightCondition};
-use tbcc::turbofan::{PowerSetting, TurbofanError};
+use tbcc::turbofan::{PowerSetting, Turbofan, TurbofanError};
 
 #[test]
 fn envelope_points_converge_or_return_named_limits() {
-    let engine = engine();
+    for chemistry in [Chemistry::Frozen, Chemistry::Equilibrium] {
+        let mut definition = definition();
+        definition.fuel.chemistry = chemistry;
+        envelope(&Turbofan::design(definition).unwrap(), chemistry);
+    }
+}
+
+fn envelope(engine: &Turbofan, chemistry: Chemistry) {
     let mut solver = engine.off_design_solver();
     let (mut converged, mut limited, mut exceeding) = (0, 0, 0);
     let mut by_cause = std::collections::BTreeMap::<String, usize>::new();
@@ -57,7 +66,7 @@ fn envelope_points_converge_or_return_named_limits() {
                             assert!(
                                 !((0.5..=2.0).contains(&flight.mach)
                                     && (5.0..=10.0).contains(&altitude_km)),
-                                "{point:?}: {error}"
+                                "{chemistry:?} {point:?}: {error}"
                             );
                             let message = error.to_string();
                             assert!(!message.contains("NaN"), "{message}");
@@ -75,7 +84,7 @@ fn envelope_points_converge_or_return_named_limits() {
                             *by_cause.entry(cause).or_default() += 1;
                             limited += 1;
                             println!(
-                                "M {:.1} h {altitude_km} km throttle {throttle} ab {afterburner}: {message}",
+                                "{chemistry:?}: M {:.1} h {altitude_km} km throttle {throttle} ab {afterburner}: {message}",
                                 flight.mach
                             );
                         }
@@ -85,7 +94,7 @@ fn envelope_points_converge_or_return_named_limits() {
         }
     }
     println!(
-        "converged {converged} ({exceeding} beyond a reported limit), named errors {limited}: {by_cause:?}"
+        "{chemistry:?}: converged {converged} ({exceeding} beyond a reported limit), named errors {limited}: {by_cause:?}"
     );
     assert_eq!(converged + limited, 2 * 6 * 7 * 3);
 }
