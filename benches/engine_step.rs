@@ -7,7 +7,9 @@
 //! timing is the median of repeated runs of the same 500 steps from a saved state, with
 //! the spread (min to max of the runs).
 //!
-//! `cargo bench --bench engine_step`
+//! `cargo bench --bench engine_step` (all scenarios), `cargo bench --bench engine_step --
+//! WORDS`: only the scenarios whose "engine file: label" contains one of the words (for a
+//! profile under callgrind, with `TBCC_BENCH_REPEATS` to set the repeats).
 
 use std::time::Instant;
 
@@ -18,6 +20,15 @@ use tbcc::tbcc::{EngineInputs, EngineState, Plant, PlantParameters};
 const DT: f64 = 0.01;
 const STEPS: u32 = 500;
 const REPEATS: usize = 15;
+
+/// Repeats of each scenario: `TBCC_BENCH_REPEATS`, else [`REPEATS`].
+fn repeats() -> usize {
+    std::env::var("TBCC_BENCH_REPEATS")
+        .ok()
+        .and_then(|value| value.parse().ok())
+        .filter(|&count| count > 0)
+        .unwrap_or(REPEATS)
+}
 
 /// A label, the flight and power, the transition Mach number and the time to fly before
 /// timing, s; the engine is trimmed at `trim_mach` and flown at `mach`.
@@ -119,7 +130,8 @@ fn run(plant: &Plant, tt2_max: f64, scenario: &Scenario) {
     let mut work = WorkCounts::default();
     let mut warned = 0;
     let mut first_warning = None;
-    let mut times: Vec<f64> = (0..REPEATS)
+    let repeats = repeats();
+    let mut times: Vec<f64> = (0..repeats)
         .map(|_| {
             engine.clone_from(&start);
             warned = 0;
@@ -141,9 +153,9 @@ fn run(plant: &Plant, tt2_max: f64, scenario: &Scenario) {
     println!(
         "  {:<48} {:>8.2} us  (spread {:.2} to {:.2}); mode at the end {}",
         scenario.label,
-        times[REPEATS / 2],
+        times[repeats / 2],
         times[0],
-        times[REPEATS - 1],
+        times[repeats - 1],
         engine.outputs().mode
     );
     println!(
@@ -166,6 +178,12 @@ fn run(plant: &Plant, tt2_max: f64, scenario: &Scenario) {
 }
 
 fn main() {
+    // The words after `--` (cargo passes `--bench` itself).
+    let filters: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|word| !word.starts_with('-'))
+        .collect();
+    let selected = |name: &str| filters.is_empty() || filters.iter().any(|f| name.contains(f));
     // (definition file, fan-face temperature limit of the schedule, K): the default engine
     // and pyCycle's mixed-flow turbofan, the validation case.
     let engines = [
@@ -176,6 +194,10 @@ fn main() {
         ("pycycle_mixedflow.json", 580.0),
     ];
     for (definition_file, tt2_max) in engines {
+        let label = |scenario: &Scenario| format!("{definition_file}: {}", scenario.label);
+        if !SCENARIOS.iter().any(|scenario| selected(&label(scenario))) {
+            continue;
+        }
         let parameters = PlantParameters {
             definition_file: definition_file.into(),
             ..PlantParameters::repository_default()
@@ -189,7 +211,9 @@ fn main() {
         };
         println!("engine {definition_file}, limits.Tt2Max {tt2_max} K, 10 ms sub-steps:");
         for scenario in &SCENARIOS {
-            run(&plant, tt2_max, scenario);
+            if selected(&label(scenario)) {
+                run(&plant, tt2_max, scenario);
+            }
         }
     }
 }
