@@ -14,7 +14,7 @@
 //!   equilibrium ([`crate::gas::Isentrope`]) when the gas model's chemistry is
 //!   equilibrium (pyCycle's CEA nozzle expands at equilibrium).
 
-use crate::gas::{Chemistry, FlowStation, GasResult, Isentrope, Nozzle, NozzleSolution};
+use crate::gas::{Chemistry, FlowStation, GasResult, Nozzle, NozzleSolution};
 
 /// Operating state of the exhaust nozzle.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -28,7 +28,7 @@ pub struct ExhaustSolution {
 }
 
 /// Design: sizes throat and exit for full expansion of `inlet` to `ambient_pressure`
-/// (Pa) with frozen products and solves the nozzle so sized.
+/// (Pa) with frozen products, with the nozzle so sized at that point as its solution.
 pub fn design(
     inlet: &FlowStation,
     ambient_pressure: f64,
@@ -42,26 +42,17 @@ pub fn design(
     )
 }
 
-/// [`design`] expanding with `chemistry`.
+/// [`design`] expanding with `chemistry`: the sizing's own throat and exit states are the
+/// solution ([`Nozzle::fully_expanded`]), not solved again.
 pub fn design_with_chemistry(
     chemistry: Chemistry,
     inlet: &FlowStation,
     ambient_pressure: f64,
     gross_thrust_coefficient: f64,
 ) -> GasResult<(Nozzle, ExhaustSolution)> {
-    let isentrope = Isentrope::new(inlet, chemistry)?;
-    let sonic = isentrope.sonic_state()?;
-    let expanded = isentrope.static_from_pressure(ambient_pressure)?;
-    let exit_area = expanded.flow_area(inlet.mass_flow())?;
-    let throat_area = if ambient_pressure < sonic.pressure {
-        sonic.flow_area(inlet.mass_flow())?
-    } else {
-        exit_area
-    };
-    let nozzle =
-        Nozzle::new(throat_area, exit_area, gross_thrust_coefficient)?.with_chemistry(chemistry);
-    let solution = off_design(&nozzle, inlet, ambient_pressure)?;
-    Ok((nozzle, solution))
+    let (nozzle, flow) =
+        Nozzle::fully_expanded(inlet, ambient_pressure, gross_thrust_coefficient, chemistry)?;
+    Ok((nozzle, exhaust(inlet, ambient_pressure, flow)))
 }
 
 /// Off-design: the sized `nozzle` fed by `inlet` into `ambient_pressure` (Pa).
@@ -70,10 +61,18 @@ pub fn off_design(
     inlet: &FlowStation,
     ambient_pressure: f64,
 ) -> GasResult<ExhaustSolution> {
-    let flow = nozzle.solve(inlet, ambient_pressure)?;
-    Ok(ExhaustSolution {
+    Ok(exhaust(
+        inlet,
+        ambient_pressure,
+        nozzle.solve(inlet, ambient_pressure)?,
+    ))
+}
+
+/// The exhaust of `inlet` into `ambient_pressure` (Pa) through a nozzle solved as `flow`.
+fn exhaust(inlet: &FlowStation, ambient_pressure: f64, flow: NozzleSolution) -> ExhaustSolution {
+    ExhaustSolution {
         flow_residual: (inlet.mass_flow() - flow.mass_flow) / inlet.mass_flow(),
         pressure_ratio: inlet.total_pressure() / ambient_pressure,
         flow,
-    })
+    }
 }

@@ -39,6 +39,11 @@ use crate::error::RangeError;
 /// Relative difference of exit and back pressure below which the nozzle is at design.
 pub const DESIGN_PRESSURE_TOLERANCE: f64 = 1e-6;
 
+/// Relative margin below the supersonic exit pressure p_sup under which the exit shock's
+/// pressure p_ne (> p_sup) is not computed: far above the round-off (about 1e-13) between
+/// p_sup from the area and the shock's upstream state from the exit Mach number.
+const SHOCK_CHECK_MARGIN: f64 = 1e-9;
+
 /// Flow regime of a convergent-divergent nozzle.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum NozzleRegime {
@@ -140,6 +145,37 @@ pub struct NozzleSolution {
 }
 
 impl Nozzle {
+    /// The nozzle that passes `inlet`'s flow with a sonic throat and expands it fully to
+    /// `back_pressure` (Pa) with `chemistry` (convergent, A8 = A9, when the pressure ratio is
+    /// below critical), gross thrust coefficient Cfg, with its solution at that point: the
+    /// sizing's own throat and exit states, which [`Nozzle::solve`] of the sized nozzle
+    /// finds again to its iterations' tolerance.
+    pub fn fully_expanded(
+        inlet: &FlowStation,
+        back_pressure: f64,
+        gross_thrust_coefficient: f64,
+        chemistry: Chemistry,
+    ) -> GasResult<(Nozzle, NozzleSolution)> {
+        let isentrope = Isentrope::new(inlet, chemistry)?;
+        let sonic = isentrope.sonic_state()?;
+        let exit = isentrope.static_from_pressure(back_pressure)?;
+        let (throat, regime) = if back_pressure < sonic.pressure {
+            (sonic, NozzleRegime::Design)
+        } else {
+            (exit, NozzleRegime::Unchoked)
+        };
+        let mass_flow = inlet.mass_flow();
+        let nozzle = Nozzle::new(
+            throat.flow_area(mass_flow)?,
+            exit.flow_area(mass_flow)?,
+            gross_thrust_coefficient,
+        )?
+        .with_chemistry(chemistry);
+        let pt = inlet.total_pressure();
+        let solution = nozzle.finish(regime, inlet, throat, exit, pt, None, back_pressure);
+        Ok((nozzle, solution))
+    }
+
     /// Nozzle of throat area A8 and exit area A9 >= A8 (m^2), gross thrust coefficient
     /// Cfg in (0, 1.2].
     pub fn new(
@@ -218,16 +254,20 @@ impl Nozzle {
             ));
         }
         let supersonic_exit = choked_flow.static_from_area(a9, FlowBranch::Supersonic)?;
-        let exit_shock = normal_shock(&choked_flow, supersonic_exit.mach)?;
-        let shock_exit_pressure = exit_shock.downstream_static.pressure;
-        if back_pressure > shock_exit_pressure {
-            return self.shock_in_divergent(
-                &choked_flow,
-                sonic,
-                subsonic_exit.pressure,
-                shock_exit_pressure,
-                back_pressure,
-            );
+        // p_ne lies above p_sup, so below p_sup (by more than the round-off of the two
+        // routes to the exit state) no shock can stand inside and p_ne is not needed.
+        if back_pressure > supersonic_exit.pressure * (1.0 - SHOCK_CHECK_MARGIN) {
+            let exit_shock = normal_shock(&choked_flow, supersonic_exit.mach)?;
+            let shock_exit_pressure = exit_shock.downstream_static.pressure;
+            if back_pressure > shock_exit_pressure {
+                return self.shock_in_divergent(
+                    &choked_flow,
+                    sonic,
+                    subsonic_exit.pressure,
+                    shock_exit_pressure,
+                    back_pressure,
+                );
+            }
         }
         Ok(self.finish(
             expanded_regime(supersonic_exit.pressure, back_pressure),
