@@ -363,11 +363,7 @@ fn turbofan_flow(
     steady.set_start(point, unknowns);
     // The speeds the flow was balanced at (the transient has moved on by dt).
     let speeds = unknowns.speeds;
-    let surge_margin = engine
-        .compressor_operations(cycle, unknowns)?
-        .iter()
-        .map(|c| c.surge_margin_constant_speed)
-        .fold(f64::INFINITY, f64::min);
+    let surge_margin = engine.lowest_constant_speed_surge_margin(cycle, unknowns)?;
     let face = &cycle.inlet_duct.total;
     let flow = TurbofanFlow {
         air_flow: cycle.free_stream.station.mass_flow(),

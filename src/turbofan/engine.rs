@@ -64,6 +64,9 @@ fn referred_speed(inlet: &FlowStation, speed: f64) -> f64 {
     speed / inlet.total_temperature().sqrt()
 }
 
+/// A compressor's map with its corrected speed and R-line.
+type CompressorMapPoint<'a> = (&'a ScaledCompressorMap, f64, f64);
+
 /// The scaled component maps.
 pub struct Maps {
     pub fan: ScaledCompressorMap,
@@ -677,13 +680,19 @@ impl Turbofan {
     }
 
     /// A solver for the off-design balance starting at the design point: steps limited
-    /// to 20 % of each unknown, bounds that keep the maps' extrapolation moderate.
+    /// to 20 % of each unknown, bounds that keep the maps' extrapolation moderate, a new
+    /// Jacobian only when a step shrinks the residual by less than a factor 0.8.
     pub fn off_design_solver(&self) -> OffDesignSolver {
         let mut newton = NewtonSolver::new(
             OffDesignUnknowns::<f64>::LEN,
             NewtonOptions {
                 max_step_fraction: 0.2,
                 max_iterations: 60,
+                // At the default 0.7 the cold point of tbcc_turbofan.json took three
+                // finite-difference Jacobians of 9 chains each (38 chains); Broyden's
+                // updates carry it with one (24 chains, 12 iterations), and the benches'
+                // 200-point sweeps converge the same points (`cargo bench --bench turbofan`).
+                refresh_ratio: 0.8,
                 ..NewtonOptions::default()
             },
         );
@@ -937,12 +946,7 @@ impl Turbofan {
         state: &CycleState,
         x: &OffDesignUnknowns<f64>,
     ) -> TurbofanResult<CompressorSet<CompressorOperation>> {
-        let operation = |map: &ScaledCompressorMap,
-                         inlet: &FlowStation,
-                         speed: f64,
-                         rline: f64|
-         -> TurbofanResult<CompressorOperation> {
-            let corrected = corrected_speed(inlet, speed);
+        let operation = |(map, corrected, rline): CompressorMapPoint| -> TurbofanResult<_> {
             let SurgeMargins {
                 constant_speed,
                 constant_flow,
@@ -955,27 +959,59 @@ impl Turbofan {
                 surge_margin_constant_flow: constant_flow,
             })
         };
-        let OffDesignUnknowns { speeds, rlines, .. } = x;
+        let CompressorSet { fan, lpc, hpc } = self.compressor_map_points(state, x);
         Ok(CompressorSet {
-            fan: operation(
+            fan: operation(fan)?,
+            lpc: operation(lpc)?,
+            hpc: operation(hpc)?,
+        })
+    }
+
+    /// The lowest surge margin at constant speed (SMN, percent) of the fan, LPC and HPC at
+    /// `state`, the evaluation of `x`: [`Turbofan::compressor_operations`]'s
+    /// `surge_margin_constant_speed`, without the constant-flow margins' stall-line
+    /// searches (what a running engine reports each step).
+    pub fn lowest_constant_speed_surge_margin(
+        &self,
+        state: &CycleState,
+        x: &OffDesignUnknowns<f64>,
+    ) -> TurbofanResult<f64> {
+        let mut lowest = f64::INFINITY;
+        for (map, corrected, rline) in self.compressor_map_points(state, x).iter() {
+            lowest = lowest.min(map.constant_speed_surge_margin(*corrected, *rline)?);
+        }
+        Ok(lowest)
+    }
+
+    /// Each compressor's map with its corrected speed and R-line at `state`, the evaluation
+    /// of `x`.
+    fn compressor_map_points(
+        &self,
+        state: &CycleState,
+        x: &OffDesignUnknowns<f64>,
+    ) -> CompressorSet<CompressorMapPoint<'_>> {
+        let OffDesignUnknowns { speeds, rlines, .. } = x;
+        let point = |map, inlet, speed, rline| (map, corrected_speed(inlet, speed), rline);
+        CompressorSet {
+            fan: point(
                 &self.maps.fan,
                 &state.inlet_duct.total,
                 speeds.low,
                 rlines.fan,
-            )?,
-            lpc: operation(
+            ),
+            lpc: point(
                 &self.maps.lpc,
                 &state.core_duct.total,
                 speeds.low,
                 rlines.lpc,
-            )?,
-            hpc: operation(
+            ),
+            hpc: point(
                 &self.maps.hpc,
                 &state.lpc_duct.total,
                 speeds.high,
                 rlines.hpc,
-            )?,
-        })
+            ),
+        }
     }
 
     /// Every element's state at a solved point, with static states at every exit.

@@ -232,6 +232,17 @@ impl ScaledCompressorMap {
         let map_speed = finite("corrected speed", corrected_speed)? / self.scalars.speed;
         self.map.surge_margins(map_speed, rline)
     }
+
+    /// SMN alone (percent) at corrected speed Nc and R-line (what a running engine reports;
+    /// the cheap half of [`ScaledCompressorMap::surge_margins`]).
+    pub fn constant_speed_surge_margin(
+        &self,
+        corrected_speed: f64,
+        rline: f64,
+    ) -> Result<f64, MapError> {
+        let map_speed = finite("corrected speed", corrected_speed)? / self.scalars.speed;
+        self.map.constant_speed_surge_margin(map_speed, rline)
+    }
 }
 
 /// Physical turbine values at one point.

@@ -13,22 +13,21 @@
 //!   operating speed is taken if there are several), past the grid exactly on the linear
 //!   extension.
 
-use super::{CompressorMap, CompressorMapCoordinates, MapError, MapValue, SurgeMargins};
+use super::{
+    CompressorMap, CompressorMapCoordinates, CompressorMapPoint, MapError, MapValue, SurgeMargins,
+};
 use crate::gas::solve::newton_increasing;
 
 impl CompressorMap {
     /// SMN and SMW at the map point (NcMap, RlineMap), on the unscaled map as pyCycle does.
     pub fn surge_margins(&self, speed: f64, rline: f64) -> Result<SurgeMargins, MapError> {
-        let operating = self.lookup(speed, rline)?;
+        let (operating, constant_speed) = self.operating_and_constant_speed_margin(speed, rline)?;
         let flow = operating.corrected_flow.value;
         let pressure_ratio = operating.pressure_ratio.value;
-        let at_speed = self.lookup(speed, self.kind.stall_rline)?;
         let stall_speed = self.stall_line_speed_for_flow(flow, speed)?;
         let at_flow = self.lookup(stall_speed, self.kind.stall_rline)?;
-        let ratio_to_stall = (flow / at_speed.corrected_flow.value)
-            / (pressure_ratio / at_speed.pressure_ratio.value);
         Ok(SurgeMargins {
-            constant_speed: (ratio_to_stall - 1.0) * 100.0,
+            constant_speed,
             constant_flow: (at_flow.pressure_ratio.value - pressure_ratio) / pressure_ratio * 100.0,
             stall_at_speed: CompressorMapCoordinates {
                 speed,
@@ -39,6 +38,26 @@ impl CompressorMap {
                 rline: self.kind.stall_rline,
             },
         })
+    }
+
+    /// SMN alone (percent) at the map point (NcMap, RlineMap): two lookups, without the
+    /// stall line's crossing of the operating flow that SMW needs.
+    pub fn constant_speed_surge_margin(&self, speed: f64, rline: f64) -> Result<f64, MapError> {
+        Ok(self.operating_and_constant_speed_margin(speed, rline)?.1)
+    }
+
+    /// The map point (NcMap, RlineMap) and its SMN (percent): the ratio of Wc/PR on the
+    /// stall line at the same speed to the operating point's.
+    fn operating_and_constant_speed_margin(
+        &self,
+        speed: f64,
+        rline: f64,
+    ) -> Result<(CompressorMapPoint, f64), MapError> {
+        let operating = self.lookup(speed, rline)?;
+        let at_speed = self.lookup(speed, self.kind.stall_rline)?;
+        let ratio_to_stall = (operating.corrected_flow.value / at_speed.corrected_flow.value)
+            / (operating.pressure_ratio.value / at_speed.pressure_ratio.value);
+        Ok((operating, (ratio_to_stall - 1.0) * 100.0))
     }
 
     /// The NcMap at which the stall line passes the corrected flow `flow`. Of several
