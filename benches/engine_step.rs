@@ -31,7 +31,8 @@ fn repeats() -> usize {
 }
 
 /// A label, the flight and power, the transition Mach number and the time to fly before
-/// timing, s; the engine is trimmed at `trim_mach` and flown at `mach`.
+/// timing, s; the engine is trimmed at `trim_mach` and flown at `mach`, which rises by
+/// `mach_rate` (1/s) and the altitude by `climb_rate` (m/s) over the timed steps.
 struct Scenario {
     label: &'static str,
     trim_mach: f64,
@@ -40,9 +41,11 @@ struct Scenario {
     afterburner: f64,
     transition_mach: f64,
     settle: f64,
+    mach_rate: f64,
+    climb_rate: f64,
 }
 
-const SCENARIOS: [Scenario; 5] = [
+const SCENARIOS: [Scenario; 6] = [
     Scenario {
         label: "turbofan, Mach 0.8, sea level, max dry",
         trim_mach: 0.8,
@@ -51,6 +54,8 @@ const SCENARIOS: [Scenario; 5] = [
         afterburner: 0.0,
         transition_mach: 2.5,
         settle: 0.0,
+        mach_rate: 0.0,
+        climb_rate: 0.0,
     },
     Scenario {
         label: "turbofan, Mach 2.0, 12.5 km, max reheat",
@@ -60,6 +65,8 @@ const SCENARIOS: [Scenario; 5] = [
         afterburner: 1.0,
         transition_mach: 2.5,
         settle: 0.0,
+        mach_rate: 0.0,
+        climb_rate: 0.0,
     },
     Scenario {
         label: "turbofan, Mach 2.45, 15.4 km, max reheat",
@@ -69,6 +76,20 @@ const SCENARIOS: [Scenario; 5] = [
         afterburner: 1.0,
         transition_mach: 2.5,
         settle: 0.0,
+        mach_rate: 0.0,
+        climb_rate: 0.0,
+    },
+    Scenario {
+        // A climb of the default mission's kind: the flight condition changes every step.
+        label: "turbofan climb from Mach 1.5, 11 km, max reheat",
+        trim_mach: 1.5,
+        mach: 1.5,
+        altitude: 11_000.0,
+        afterburner: 1.0,
+        transition_mach: 2.5,
+        settle: 0.0,
+        mach_rate: 0.02,
+        climb_rate: 50.0,
     },
     Scenario {
         // Trimmed as a turbofan inside the hysteresis band, so the transition starts with the
@@ -80,6 +101,8 @@ const SCENARIOS: [Scenario; 5] = [
         afterburner: 1.0,
         transition_mach: 2.5,
         settle: 0.6,
+        mach_rate: 0.0,
+        climb_rate: 0.0,
     },
     Scenario {
         label: "ramjet, Mach 4.0, 21.4 km",
@@ -89,6 +112,8 @@ const SCENARIOS: [Scenario; 5] = [
         afterburner: 0.0,
         transition_mach: 2.0,
         settle: 6.0,
+        mach_rate: 0.0,
+        climb_rate: 0.0,
     },
 ];
 
@@ -137,7 +162,13 @@ fn run(plant: &Plant, tt2_max: f64, scenario: &Scenario) {
             warned = 0;
             let before = counters::snapshot();
             let clock = Instant::now();
-            for _ in 0..STEPS {
+            for step in 0..STEPS {
+                let flown = f64::from(step) * DT;
+                let inputs = EngineInputs {
+                    mach: inputs.mach + scenario.mach_rate * flown,
+                    altitude: inputs.altitude + scenario.climb_rate * flown,
+                    ..inputs
+                };
                 let notes = engine.advance(plant, &inputs, &schedule, DT).expect("step");
                 if let Some(warning) = notes.warning {
                     warned += 1;

@@ -46,6 +46,9 @@ pub struct Transient {
     newton: NewtonSolver,
     /// The flow unknowns, as the solver's vector.
     flow: DVector<f64>,
+    /// The flow unknowns solved by the Euler step before the last (the predictor's second
+    /// point; the last solution itself after a start).
+    earlier_flow: DVector<f64>,
     /// The off-design unknowns of the last flow solution.
     unknowns: OffDesignUnknowns<f64>,
     /// Rotor polar moments of inertia, kg m^2.
@@ -82,9 +85,11 @@ impl Turbofan {
                 ..NewtonOptions::default()
             })
             .map_err(|e| TurbofanError::from_solve("transient flow balance setup", e))?;
+        let flow = start.flow().to_vector();
         Ok(Transient {
             newton,
-            flow: start.flow().to_vector(),
+            earlier_flow: flow.clone(),
+            flow,
             unknowns: *start,
             inertias,
             time_s: 0.0,
@@ -156,6 +161,7 @@ impl Transient {
     ) -> TurbofanResult<CycleState> {
         RangeError::check("time step, s", dt_s, 0.0, 1.0)?;
         let speeds = self.speeds;
+        self.predict_flow();
         let state = self.flow_state(engine, point, speeds)?;
         let rate = self.accelerations(engine, &state, speeds)?;
         self.speeds = speeds.zip(rate, |speed, rate| speed + dt_s * rate);
@@ -178,8 +184,18 @@ impl Transient {
         let start = steady.converged_unknowns();
         self.unknowns = *start;
         start.flow().write(self.flow.as_mut_slice());
+        self.earlier_flow.copy_from(&self.flow);
         self.speeds = start.speeds;
         self.newton.reset_jacobian();
+    }
+
+    /// The Euler step's start: the line through the last two steps' solutions extended by
+    /// one step, `2 x_n - x_(n-1)` (exact for flow unknowns that change linearly in time, as
+    /// in a steady climb or the valve's travel; the last solution itself, bit for bit, in a
+    /// quasi-steady step). It leaves the last solution as the next step's earlier one.
+    fn predict_flow(&mut self) {
+        std::mem::swap(&mut self.earlier_flow, &mut self.flow);
+        self.flow.axpy(2.0, &self.earlier_flow, -1.0);
     }
 
     /// Solves the flow balance at `speeds` (rpm) and returns the cycle state.
