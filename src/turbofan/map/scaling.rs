@@ -229,8 +229,8 @@ impl ScaledCompressorMap {
         corrected_speed: f64,
         rline: f64,
     ) -> Result<SurgeMargins, MapError> {
-        let map_speed = finite("corrected speed", corrected_speed)? / self.scalars.speed;
-        self.map.surge_margins(map_speed, rline)
+        self.map
+            .surge_margins(self.map_speed(corrected_speed)?, rline)
     }
 
     /// SMN alone (percent) at corrected speed Nc and R-line (what a running engine reports;
@@ -240,8 +240,13 @@ impl ScaledCompressorMap {
         corrected_speed: f64,
         rline: f64,
     ) -> Result<f64, MapError> {
-        let map_speed = finite("corrected speed", corrected_speed)? / self.scalars.speed;
-        self.map.constant_speed_surge_margin(map_speed, rline)
+        self.map
+            .constant_speed_surge_margin(self.map_speed(corrected_speed)?, rline)
+    }
+
+    /// NcMap of corrected speed Nc (on the unscaled map, where the surge margins are taken).
+    fn map_speed(&self, corrected_speed: f64) -> Result<f64, MapError> {
+        Ok(finite("corrected speed", corrected_speed)? / self.scalars.speed)
     }
 }
 
