@@ -7,7 +7,9 @@
 //! timing is the median of repeated runs of the same 500 steps from a saved state, with
 //! the spread (min to max of the runs).
 //!
-//! `cargo bench --bench engine_step`
+//! `cargo bench --bench engine_step` (all scenarios), `cargo bench --bench engine_step --
+//! WORDS`: only the scenarios whose "engine file: label" contains one of the words (for a
+//! profile under callgrind, with `TBCC_BENCH_REPEATS` to set the repeats).
 
 use std::time::Instant;
 
@@ -19,8 +21,18 @@ const DT: f64 = 0.01;
 const STEPS: u32 = 500;
 const REPEATS: usize = 15;
 
+/// Repeats of each scenario: `TBCC_BENCH_REPEATS`, else [`REPEATS`].
+fn repeats() -> usize {
+    std::env::var("TBCC_BENCH_REPEATS")
+        .ok()
+        .and_then(|value| value.parse().ok())
+        .filter(|&count| count > 0)
+        .unwrap_or(REPEATS)
+}
+
 /// A label, the flight and power, the transition Mach number and the time to fly before
-/// timing, s; the engine is trimmed at `trim_mach` and flown at `mach`.
+/// timing, s; the engine is trimmed at `trim_mach` and flown at `mach`, which rises by
+/// `mach_rate` (1/s) and the altitude by `climb_rate` (m/s) over the timed steps.
 struct Scenario {
     label: &'static str,
     trim_mach: f64,
@@ -29,9 +41,11 @@ struct Scenario {
     afterburner: f64,
     transition_mach: f64,
     settle: f64,
+    mach_rate: f64,
+    climb_rate: f64,
 }
 
-const SCENARIOS: [Scenario; 5] = [
+const SCENARIOS: [Scenario; 6] = [
     Scenario {
         label: "turbofan, Mach 0.8, sea level, max dry",
         trim_mach: 0.8,
@@ -40,6 +54,8 @@ const SCENARIOS: [Scenario; 5] = [
         afterburner: 0.0,
         transition_mach: 2.5,
         settle: 0.0,
+        mach_rate: 0.0,
+        climb_rate: 0.0,
     },
     Scenario {
         label: "turbofan, Mach 2.0, 12.5 km, max reheat",
@@ -49,6 +65,8 @@ const SCENARIOS: [Scenario; 5] = [
         afterburner: 1.0,
         transition_mach: 2.5,
         settle: 0.0,
+        mach_rate: 0.0,
+        climb_rate: 0.0,
     },
     Scenario {
         label: "turbofan, Mach 2.45, 15.4 km, max reheat",
@@ -58,6 +76,20 @@ const SCENARIOS: [Scenario; 5] = [
         afterburner: 1.0,
         transition_mach: 2.5,
         settle: 0.0,
+        mach_rate: 0.0,
+        climb_rate: 0.0,
+    },
+    Scenario {
+        // A climb of the default mission's kind: the flight condition changes every step.
+        label: "turbofan climb from Mach 1.5, 11 km, max reheat",
+        trim_mach: 1.5,
+        mach: 1.5,
+        altitude: 11_000.0,
+        afterburner: 1.0,
+        transition_mach: 2.5,
+        settle: 0.0,
+        mach_rate: 0.02,
+        climb_rate: 50.0,
     },
     Scenario {
         // Trimmed as a turbofan inside the hysteresis band, so the transition starts with the
@@ -69,6 +101,8 @@ const SCENARIOS: [Scenario; 5] = [
         afterburner: 1.0,
         transition_mach: 2.5,
         settle: 0.6,
+        mach_rate: 0.0,
+        climb_rate: 0.0,
     },
     Scenario {
         label: "ramjet, Mach 4.0, 21.4 km",
@@ -78,6 +112,8 @@ const SCENARIOS: [Scenario; 5] = [
         afterburner: 0.0,
         transition_mach: 2.0,
         settle: 6.0,
+        mach_rate: 0.0,
+        climb_rate: 0.0,
     },
 ];
 
@@ -119,13 +155,20 @@ fn run(plant: &Plant, tt2_max: f64, scenario: &Scenario) {
     let mut work = WorkCounts::default();
     let mut warned = 0;
     let mut first_warning = None;
-    let mut times: Vec<f64> = (0..REPEATS)
+    let repeats = repeats();
+    let mut times: Vec<f64> = (0..repeats)
         .map(|_| {
             engine.clone_from(&start);
             warned = 0;
             let before = counters::snapshot();
             let clock = Instant::now();
-            for _ in 0..STEPS {
+            for step in 0..STEPS {
+                let flown = f64::from(step) * DT;
+                let inputs = EngineInputs {
+                    mach: inputs.mach + scenario.mach_rate * flown,
+                    altitude: inputs.altitude + scenario.climb_rate * flown,
+                    ..inputs
+                };
                 let notes = engine.advance(plant, &inputs, &schedule, DT).expect("step");
                 if let Some(warning) = notes.warning {
                     warned += 1;
@@ -141,9 +184,9 @@ fn run(plant: &Plant, tt2_max: f64, scenario: &Scenario) {
     println!(
         "  {:<48} {:>8.2} us  (spread {:.2} to {:.2}); mode at the end {}",
         scenario.label,
-        times[REPEATS / 2],
+        times[repeats / 2],
         times[0],
-        times[REPEATS - 1],
+        times[repeats - 1],
         engine.outputs().mode
     );
     println!(
@@ -166,6 +209,12 @@ fn run(plant: &Plant, tt2_max: f64, scenario: &Scenario) {
 }
 
 fn main() {
+    // The words after `--` (cargo passes `--bench` itself).
+    let filters: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|word| !word.starts_with('-'))
+        .collect();
+    let selected = |name: &str| filters.is_empty() || filters.iter().any(|f| name.contains(f));
     // (definition file, fan-face temperature limit of the schedule, K): the default engine
     // and pyCycle's mixed-flow turbofan, the validation case.
     let engines = [
@@ -176,6 +225,10 @@ fn main() {
         ("pycycle_mixedflow.json", 580.0),
     ];
     for (definition_file, tt2_max) in engines {
+        let label = |scenario: &Scenario| format!("{definition_file}: {}", scenario.label);
+        if !SCENARIOS.iter().any(|scenario| selected(&label(scenario))) {
+            continue;
+        }
         let parameters = PlantParameters {
             definition_file: definition_file.into(),
             ..PlantParameters::repository_default()
@@ -189,7 +242,9 @@ fn main() {
         };
         println!("engine {definition_file}, limits.Tt2Max {tt2_max} K, 10 ms sub-steps:");
         for scenario in &SCENARIOS {
-            run(&plant, tt2_max, scenario);
+            if selected(&label(scenario)) {
+                run(&plant, tt2_max, scenario);
+            }
         }
     }
 }

@@ -229,8 +229,24 @@ impl ScaledCompressorMap {
         corrected_speed: f64,
         rline: f64,
     ) -> Result<SurgeMargins, MapError> {
-        let map_speed = finite("corrected speed", corrected_speed)? / self.scalars.speed;
-        self.map.surge_margins(map_speed, rline)
+        self.map
+            .surge_margins(self.map_speed(corrected_speed)?, rline)
+    }
+
+    /// SMN alone (percent) at corrected speed Nc and R-line (what a running engine reports;
+    /// the cheap half of [`ScaledCompressorMap::surge_margins`]).
+    pub fn constant_speed_surge_margin(
+        &self,
+        corrected_speed: f64,
+        rline: f64,
+    ) -> Result<f64, MapError> {
+        self.map
+            .constant_speed_surge_margin(self.map_speed(corrected_speed)?, rline)
+    }
+
+    /// NcMap of corrected speed Nc (on the unscaled map, where the surge margins are taken).
+    fn map_speed(&self, corrected_speed: f64) -> Result<f64, MapError> {
+        Ok(finite("corrected speed", corrected_speed)? / self.scalars.speed)
     }
 }
 
