@@ -29,10 +29,12 @@
 //! number; the turbofan is shut down once the valve has closed its duct. Below
 //! transition.Mach, inside the hysteresis band, the automatic sequence relights it from
 //! windmill on standby behind its closed duct (mode still ramjet), so that it has spooled up
-//! when the reverse transition starts: on the way back the valve opens the turbofan's duct
-//! only once it has spooled up to its lever (Wang et al. 2011 bring the turbofan down to
-//! idle and stop it while the ramjet takes over; the reverse brings it up before the ramjet
-//! gives way), and the ramjet holds the thrust meanwhile. In automatic mode the valve waits
+//! when the reverse transition starts (a deceleration that reaches the reverse trigger
+//! sooner than the spool-up takes, at the Mach rate estimated from the inputs, relights it
+//! that much earlier, above transition.Mach if need be): on the way back the valve opens
+//! the turbofan's duct only once it has spooled up to its lever (Wang et al. 2011 bring the
+//! turbofan down to idle and stop it while the ramjet takes over; the reverse brings it up
+//! before the ramjet gives way), and the ramjet holds the thrust meanwhile. In automatic mode the valve waits
 //! for the ramjet's flame; a forced mode (`TurbofanOnly`, `RamjetOnly`) shuts the other
 //! engine down at once and strokes the valve regardless, so that ramjet-only below the
 //! ignition Mach number leaves no engine burning (`Mode::ShutDown`). The fuel schedules that
@@ -40,8 +42,20 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::engine::{AFTERBURNER_FILL_TIME, RELIGHT_ACCELERATION_RATE};
+
 /// Tolerance of the ignition timer against the delay, s.
 const IGNITION_TIME_TOLERANCE: f64 = 1e-9;
+/// Time constant of the flight Mach rate's estimate, s (assumed: long against the input's
+/// staircase of communication steps of up to 50 ms, short against the seconds a
+/// spool-up takes).
+const MACH_RATE_TIME_CONSTANT: f64 = 0.5;
+/// How long before a decelerating flight reaches the reverse transition's trigger the
+/// turbofan is relit on standby: its spool-up from relight to full throttle
+/// ([`RELIGHT_ACCELERATION_RATE`], 5 s) and the reheat manifold's fill
+/// ([`AFTERBURNER_FILL_TIME`]), with the Mach rate estimate's time constant as margin, s.
+const STANDBY_LEAD_TIME: f64 =
+    1.0 / RELIGHT_ACCELERATION_RATE + AFTERBURNER_FILL_TIME + MACH_RATE_TIME_CONSTANT;
 
 /// `control.mode`: what the vehicle asks for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -178,6 +192,13 @@ pub struct ModeLogic {
     ramjet_lit: bool,
     /// The turbofan burns (false once shut down behind a closed duct, until relit).
     turbofan_running: bool,
+    /// Flight Mach number of the last update with time (`None` before the first).
+    #[serde(default)]
+    last_mach: Option<f64>,
+    /// Estimate of the flight Mach number's rate of change, 1/s (first-order filter of the
+    /// inputs' differences, [`MACH_RATE_TIME_CONSTANT`]).
+    #[serde(default)]
+    mach_rate: f64,
 }
 
 /// Events of one update, for the engine's log.
@@ -241,7 +262,26 @@ impl ModeLogic {
             ignition_timer: 0.0,
             ramjet_lit: false,
             turbofan_running: true,
+            last_mach: None,
+            mach_rate: 0.0,
         }
+    }
+
+    /// Updates the Mach rate estimate with the flight Mach number after `dt` seconds (a
+    /// zero step, an initialization or evaluation, moves only the reference).
+    fn estimate_mach_rate(&mut self, dt: f64, mach: f64) {
+        if let Some(last) = self.last_mach.filter(|_| dt > 0.0) {
+            let gain = (dt / MACH_RATE_TIME_CONSTANT).min(1.0);
+            self.mach_rate += gain * ((mach - last) / dt - self.mach_rate);
+        }
+        self.last_mach = Some(mach);
+    }
+
+    /// Whether a decelerating flight reaches the reverse transition's trigger within
+    /// [`STANDBY_LEAD_TIME`] at the estimated Mach rate.
+    fn reverse_due(&self, inputs: &ModeInputs, schedule: &ModeSchedule) -> bool {
+        let to_trigger = inputs.flight_mach - (schedule.transition_mach - schedule.hysteresis);
+        self.mach_rate < 0.0 && to_trigger < -self.mach_rate * STANDBY_LEAD_TIME
     }
 
     pub fn valve_position(&self) -> f64 {
@@ -320,6 +360,7 @@ impl ModeLogic {
     /// Advances the sequence by `dt` seconds and returns what happened.
     pub fn update(&mut self, dt: f64, inputs: &ModeInputs, schedule: &ModeSchedule) -> ModeEvents {
         let mut events = ModeEvents::default();
+        self.estimate_mach_rate(dt, inputs.flight_mach);
         let heading = self.wanted(inputs, schedule);
         if heading != self.heading {
             events.push(match heading {
@@ -380,11 +421,15 @@ impl ModeLogic {
         // Below transition.Mach, inside the hysteresis band, the automatic sequence keeps the
         // turbofan on standby behind its closed duct (relit and spooled up): the reverse
         // transition then finds it ready to take the air, and the ramjet holds the thrust
-        // meanwhile. Above transition.Mach, or at the fan-face limit, it is shut down.
+        // meanwhile. A deceleration that reaches the trigger sooner than the turbofan spools
+        // up relights it earlier, as soon as its time to the trigger at the estimated Mach
+        // rate is shorter than the spool-up. Otherwise above transition.Mach, or at the
+        // fan-face limit, it is shut down.
         let standby = self.heading == Heading::ToRamjet
             && !self.forced
             && self.ramjet_lit
-            && inputs.flight_mach < schedule.transition_mach
+            && (inputs.flight_mach < schedule.transition_mach
+                || self.reverse_due(inputs, schedule))
             && !hot;
         let turbofan_done =
             self.heading == Heading::ToRamjet && (self.valve >= 1.0 || self.forced) && !standby;
@@ -506,7 +551,8 @@ mod tests {
         let schedule = ModeSchedule::default();
         let mut logic = ModeLogic::turbofan_start();
         fly(&mut logic, &schedule, ModeCommand::Automatic, 2.6, 7.0);
-        let events = fly(&mut logic, &schedule, ModeCommand::Automatic, 2.45, 0.1);
+        // Held long enough at each Mach number for the rate estimate to forget the jump.
+        let events = fly(&mut logic, &schedule, ModeCommand::Automatic, 2.45, 3.0);
         assert_eq!(events, vec![ModeEvent::TurbofanRelit]);
         assert_eq!(logic.mode(), Mode::Ramjet);
         assert_eq!(logic.valve_position(), 1.0);
@@ -623,5 +669,47 @@ mod tests {
             logic.valve_position() > valve,
             "at the Tt2 limit the turbofan must leave"
         );
+    }
+
+    #[test]
+    fn a_fast_deceleration_relights_the_turbofan_before_the_band() {
+        let schedule = ModeSchedule::default();
+        let mut logic = ModeLogic::turbofan_start();
+        fly(&mut logic, &schedule, ModeCommand::Automatic, 3.2, 7.0);
+        assert!(!logic.turbofan_running());
+        let decelerate = |logic: &mut ModeLogic, rate: f64, until: f64| {
+            let dt = 0.02;
+            let mut mach = 3.2;
+            let mut relit_at = None;
+            while mach > until {
+                mach -= rate * dt;
+                let inputs = ModeInputs {
+                    command: ModeCommand::Automatic,
+                    flight_mach: mach,
+                    tt2: 300.0,
+                    valve_wait: false,
+                    turbofan_ready: false,
+                };
+                let events = logic.update(dt, &inputs, &schedule);
+                if events.contains(ModeEvent::TurbofanRelit) && relit_at.is_none() {
+                    relit_at = Some(mach);
+                }
+            }
+            relit_at
+        };
+        // At 0.1 Mach/s the trigger (2.4) is reached in 6 s from Mach 3.0: relit there,
+        // above transition.Mach, in time for its spool-up.
+        let relit_at = decelerate(&mut logic, 0.1, 2.45).expect("relit");
+        let lead = (relit_at - 2.4) / 0.1;
+        assert!(
+            (STANDBY_LEAD_TIME - 0.3..=STANDBY_LEAD_TIME).contains(&lead),
+            "relit {lead} s before the trigger"
+        );
+        assert!(relit_at > schedule.transition_mach);
+        // Slowly, it waits for the band.
+        let mut slow = ModeLogic::turbofan_start();
+        fly(&mut slow, &schedule, ModeCommand::Automatic, 3.2, 7.0);
+        let relit_at = decelerate(&mut slow, 0.005, 2.45).expect("relit");
+        assert!(relit_at < schedule.transition_mach);
     }
 }
