@@ -22,8 +22,9 @@
 //! * An unlit ramjet waits at the light-off equivalence ratio [`LIGHT_OFF_EQUIVALENCE`].
 //! * The controller tells the mode logic when the air valve must wait
 //!   ([`FuelController::valve_wait`]): thrust short of the reference by more than
-//!   [`THRUST_SHORTFALL`] while the hold catches up, or with the ramjet at its fuel limit and
-//!   the engine the valve turns toward having the slower fully expanded jet.
+//!   [`THRUST_SHORTFALL`] with the engine the valve turns toward having the slower fully
+//!   expanded jet, or, on the reverse transition, over it by as much while the lever comes
+//!   down.
 
 use serde::{Deserialize, Serialize};
 
@@ -84,11 +85,12 @@ impl FuelController {
     }
 
     /// Whether the air valve should wait: installed thrust is short of the running
-    /// transition's reference by more than [`THRUST_SHORTFALL`] with the ramjet lit, and
-    /// either its fuel is still rising (the hold catching up) or it is at its fuel limit
-    /// (rich or thermal choking) and the engine the valve turns toward has the slower jet,
-    /// so that giving it more air would lower the thrust. When that engine has the faster
-    /// jet, more air for it is what raises the thrust, and the valve goes on.
+    /// transition's reference by more than [`THRUST_SHORTFALL`] with the ramjet lit and the
+    /// engine the valve turns toward has the slower jet, so that giving it more air would
+    /// lower the thrust while the hold catches up. When that engine has the faster jet, more
+    /// air for it is what raises the thrust, and the valve goes on. On the reverse
+    /// transition it also waits while the thrust is over the reference by as much and the
+    /// hold draws the relit turbofan's lever down.
     pub fn valve_wait(&self) -> bool {
         self.valve_wait
     }
@@ -133,16 +135,16 @@ impl FuelController {
             self.reference_thrust = None;
         }
         let (lean, rich) = (self.lean_limit, self.rich_limit);
-        let upper = fuel_limit.map_or(rich, |limit| limit.min(rich));
         self.valve_wait = false;
         self.equivalence_ratio = match (logic.ramjet_lit(), self.reference_thrust) {
             (false, _) => LIGHT_OFF_EQUIVALENCE.clamp(lean, rich),
             (true, Some(reference)) => {
                 let error = (reference - installed_thrust) / reference.abs().max(1.0);
                 let phi = self.equivalence_ratio + dt * THRUST_HOLD_GAIN * error;
-                let saturated = phi >= upper;
+                // More air for the faster jet raises the thrust whatever the ramjet's fuel
+                // (a just-lit ramjet with a sliver of the air cannot catch up by fuel).
                 let toward_faster_jet = ramjet_jet_faster == logic.toward_ramjet();
-                self.valve_wait = error > THRUST_SHORTFALL && !(saturated && toward_faster_jet);
+                self.valve_wait = error > THRUST_SHORTFALL && !toward_faster_jet;
                 phi
             }
             (true, None) => {
@@ -169,5 +171,16 @@ impl FuelController {
                 .map(|lever| lever + LEVER_RETURN_RATE * dt)
                 .filter(|&lever| lever < throttle),
         };
+        // On the reverse transition, thrust over the reference while the hold draws the
+        // relit turbofan's lever down: the valve waits for its spools, which lag the lever,
+        // instead of giving its faster jet more air meanwhile.
+        if let (Some(reference), Some(lever), false) = (
+            self.reference_thrust,
+            self.turbofan_lever,
+            logic.toward_ramjet(),
+        ) {
+            let error = (reference - installed_thrust) / reference.abs().max(1.0);
+            self.valve_wait |= error < -THRUST_SHORTFALL && lever > 0.0;
+        }
     }
 }
