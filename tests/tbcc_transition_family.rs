@@ -52,9 +52,14 @@ const SETTLE_TIME_FORWARD: f64 = 1.0;
 /// The flights end where they leave this Mach range (the supersonic part of the envelope
 /// the families span; a decelerating flight whose valve holds would otherwise fly on toward
 /// Mach 1 within [`HOLD_TIME`]).
-const PATH_MACH_RANGE: std::ops::RangeInclusive<f64> = 1.2..=4.0;
-/// How long before the trigger an accelerating or decelerating flight starts, s.
+const PATH_MACH_RANGE: std::ops::RangeInclusive<f64> = 1.2..=4.5;
+/// How long before the trigger an accelerating flight starts, s.
 const LEAD_TIME: f64 = 1.0;
+/// How long before the trigger a decelerating flight starts, s: longer than the turbofan's
+/// standby lead (its 5.4 s spool-up from relight to full throttle and reheat, relit that long
+/// before the trigger at the estimated Mach rate, `src/tbcc/mode.rs`), so that a
+/// deceleration has been under way as long as a vehicle's would.
+const LEAD_TIME_REVERSE: f64 = 8.0;
 
 fn plant() -> Plant {
     Plant::build(&PlantParameters {
@@ -131,7 +136,7 @@ impl Flight {
 }
 
 /// What one flight gave.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 struct Outcome {
     start_mach: f64,
     start_thrust: f64,
@@ -142,6 +147,8 @@ struct Outcome {
     /// Time from start to end, s; `None` when both engines still run at the end of the
     /// flight (the valve held).
     duration: Option<f64>,
+    /// The step the engine could not take, if one ended the flight (a failed flight).
+    error: Option<String>,
 }
 
 /// One communication step of `dt`, cut into equal sub-steps of at most [`SUB_STEP`]; the
@@ -189,7 +196,12 @@ fn fly(plant: &Plant, flight: &Flight) -> Outcome {
     let trigger = flight.trigger();
     // Start [`LEAD_TIME`] before the trigger (a constant-Mach flight one step across it), in
     // the steady mode of that side; the setup flies at the default sub-step.
-    let lead = flight.rate * LEAD_TIME;
+    let lead = flight.rate
+        * if reverse {
+            LEAD_TIME_REVERSE
+        } else {
+            LEAD_TIME
+        };
     let (mut mach, constant_mach) = match (reverse, flight.rate == 0.0) {
         (true, true) => (trigger, trigger - CONSTANT_MACH_STEP),
         (true, false) => (trigger + lead, trigger),
@@ -249,6 +261,7 @@ fn fly(plant: &Plant, flight: &Flight) -> Outcome {
     let mut end: Option<f64> = None;
     let mut deviation: f64 = 0.0;
     let mut after_drop: f64 = 0.0;
+    let mut error = None;
     while time < HOLD_TIME || end.is_some() {
         if flight.rate != 0.0 {
             mach += flight.mach_rate() * flight.dt;
@@ -258,8 +271,13 @@ fn fly(plant: &Plant, flight: &Flight) -> Outcome {
         if !PATH_MACH_RANGE.contains(&mach) {
             break;
         }
-        let events = communicate(&mut engine, plant, &inputs(mach), &schedule, flight.dt)
-            .unwrap_or_else(|e| panic!("{flight:?} at Mach {mach}: {e}"));
+        let events = match communicate(&mut engine, plant, &inputs(mach), &schedule, flight.dt) {
+            Ok(events) => events,
+            Err(e) => {
+                error = Some(format!("at Mach {mach:.3}: {e}"));
+                break;
+            }
+        };
         time += flight.dt;
         let o = *engine.outputs();
         assert!(
@@ -291,6 +309,7 @@ fn fly(plant: &Plant, flight: &Flight) -> Outcome {
         deviation,
         after_drop,
         duration: end.map(|ended| ended - start_time),
+        error,
     }
 }
 
@@ -299,6 +318,7 @@ fn met(flight: &Flight, outcome: &Outcome) -> bool {
     (outcome.start_mach - flight.trigger()).abs() <= START_TOLERANCE
         && outcome.deviation <= THRUST_BAND
         && outcome.after_drop <= THRUST_BAND
+        && outcome.error.is_none()
 }
 
 /// Flies `flights`, prints each one's figures and, like the table of Wang et al. 2011, the
@@ -340,6 +360,9 @@ fn fly_all(flights: &[Flight]) -> Vec<(Flight, Outcome)> {
             100.0 * o.after_drop,
             o.duration.map_or("held".into(), |t| format!("{t:.1}"))
         );
+        if let Some(error) = &o.error {
+            println!("      error {error}");
+        }
         let key = (flight.transition_mach, flight.reverse());
         let largest = o.deviation.max(o.after_drop);
         match worst.iter_mut().find(|(m, r, _)| (*m, *r) == key) {
@@ -467,10 +490,8 @@ fn full_throttle_cause(flight: &Flight) -> Option<&'static str> {
         Some("reverse at 2.0: the turbofan outruns the choking-limited ramjet; blow-out at 1.8")
     } else if transition_mach == 2.5 && flight.rate >= 0.05 {
         Some("the full-throttle envelope along the path moves by more than 5 %")
-    } else if flight.rate >= 0.1 && transition_mach >= 3.0 {
-        Some("0.1 Mach/s: light-off delay and spool-up against the path")
-    } else if flight.dt < 0.01 && !flight.reverse() && transition_mach >= 3.0 {
-        Some("1 ms steps: the valve's first strokes give the ramjet too little air")
+    } else if flight.rate >= 0.1 && transition_mach == 3.0 {
+        Some("0.1 Mach/s at 3.0: the turbofan's lapse forward, the path's thrust in reverse")
     } else {
         None
     }
@@ -484,9 +505,9 @@ fn full_throttle_flights(met: bool) -> Vec<Flight> {
         .collect()
 }
 
-/// The 17 flights of the CI grid that meet the criteria today (worst: deviation 4.6 %,
-/// forward at transition.Mach 3.0, +0.05 Mach/s, throttle 0.8; after-drop 3.5 %, forward at
-/// 2.5, +0.05 Mach/s, throttle 0.8).
+/// The 17 flights of the CI grid that meet the criteria today (worst: deviation 4.37 %,
+/// forward at transition.Mach 2.0, constant Mach, throttle 0.6; after-drop 2.49 %, forward
+/// at 2.5, +0.05 Mach/s, throttle 0.8).
 #[test]
 fn transitions_hold_installed_thrust_where_met() {
     let flights: Vec<Flight> = ci_grid().into_iter().filter(|f| !ci_not_met(f)).collect();
@@ -494,29 +515,30 @@ fn transitions_hold_installed_thrust_where_met() {
     run(&flights);
 }
 
-/// The 38 full-throttle flights of [`full_throttle_families`] that meet the criteria
+/// The 42 full-throttle flights of [`full_throttle_families`] that meet the criteria
 /// (docs/tbcc.md, "Transition family"): forward at 2.0 (reheat) in every family but dry;
-/// forward and reverse at 2.5 at constant Mach and 0.005 Mach/s; at 3.0 and 3.5 every family
-/// with reheat at up to 0.05 Mach/s, 30-70 kPa, 1-50 ms steps (but forward at 1 ms). Worst:
-/// deviation 4.85 % (forward at 3.0, 30 kPa), after-drop 4.58 % (reverse at 2.5,
+/// forward and reverse at 2.5 at constant Mach and 0.005 Mach/s; at 3.0 every family with
+/// reheat at up to 0.05 Mach/s, 30-70 kPa, 1-50 ms steps; at 3.5 every family with reheat.
+/// Worst: deviation 4.80 % (forward at 3.5, 0.1 Mach/s), after-drop 2.64 % (reverse at 2.5,
 /// 0.005 Mach/s).
 #[test]
 fn full_throttle_families_where_met() {
     let flights = full_throttle_flights(true);
-    assert_eq!(flights.len(), 38);
+    assert_eq!(flights.len(), 42);
     run(&flights);
 }
 
 /// The flights of [`CI_NOT_MET`] (20 ms steps; deviation / after-drop %):
-/// - reverse at transition.Mach 2.0 (starts at 1.9): the ramjet there is held by thermal
-///   choking to 44 kN while the turbofan on standby gives about 70 kN at full lever: the
-///   thrust rises as its duct opens while the lever comes down, and the valve's 5 s stroke
-///   at 0.05 Mach/s takes the flight below the ramjet's ignition Mach 1.8 with the valve at
-///   0.56: the blow-out dumps the ramjet duct's air: 106.5 / 5.5 (throttle 0.6), 105.6 / 0;
-/// - forward at 2.0, throttle 0.6: 5.10 / 0.65 (the ramjet already at its lean limit as its
+/// - reverse at transition.Mach 2.0 (starts at 1.9): thermal choking holds the ramjet there
+///   to 44 kN at an equivalence ratio of 0.33, just above its lean limit 0.3, while the
+///   turbofan on standby gives about 70 kN at full lever: the thrust rises as its duct opens,
+///   the valve waits while the lever comes down, and the flight reaches the ramjet's
+///   ignition Mach 1.8 (where choking falls below the lean limit) with the valve part-way:
+///   the blow-out dumps the ramjet duct's air: 139.7 / 6.4 (throttle 0.6), 138.5 / 0;
+/// - forward at 2.0, throttle 0.6: 5.09 / 0.66 (the ramjet already at its lean limit as its
 ///   duct opens; at constant Mach the same flight holds 4.4 %);
-/// - reverse at 2.5: 15.1 / 24.7 and 9.2 / 21.3; reverse at 3.0, throttle 0.6: 2.8 / 13.4;
-///   forward at 3.0, throttle 0.6: 2.2 / 6.2: the ramjet's throttle schedule and the
+/// - reverse at 2.5: 12.8 / 23.0 and 5.4 / 18.1; reverse at 3.0, throttle 0.6: 2.6 / 13.3;
+///   forward at 3.0, throttle 0.6: 2.0 / 5.04: the ramjet's throttle schedule and the
 ///   turbofan's give different thrust at one throttle (issue 14 item 4, the throttle
 ///   engineer's), and at 2.5 the path's thrust lapse (below).
 #[test]
@@ -525,40 +547,40 @@ fn transitions_not_yet_met() {
     run(&ci_grid().into_iter().filter(ci_not_met).collect::<Vec<_>>());
 }
 
-/// The 34 full-throttle flights that do not meet the criteria yet, by cause (20 ms steps
+/// The 30 full-throttle flights that do not meet the criteria yet, by cause (20 ms steps
 /// unless said; deviation / after-drop %):
-/// - dry (8 flights): forward 36.6 / 0 at 2.0 to 170 / 0 at 3.5, reverse 100-118 / 65-83:
-///   the ramjet at throttle 1 is rich (80 kN at Mach 2.9) and the dry turbofan gives
-///   9-34 kN; the throttle's two meanings (issue 14 item 4);
-/// - reverse at 2.0 (8 flights with reheat): 100-111 / 0 at 0.05 Mach/s (30-70 kPa, 1-50 ms),
-///   278.7 / 0 at 0.1 Mach/s (blow-out as for the CI grid); 25.0 / 7.7 at constant Mach and
-///   23.7 / 10.5 at 0.005 Mach/s (no blow-out: the turbofan's thrust rises above the
-///   choking-limited ramjet's 44 kN before its lever comes down);
-/// - transition.Mach 2.5 at 0.05 and 0.1 Mach/s (12 flights): forward 5.96 / 7.23 (50 kPa),
-///   5.96 / 7.64 (30), 5.96 / 7.23 (70), 6.15 / 7.29 (1 ms), 5.97 / 7.16 (50 ms), 11.4 / 15.1
-///   (0.1 Mach/s); reverse 8.8 / 19.2, 8.7 / 19.0, 8.9 / 22.3, 8.9 / 19.2, 8.9 / 19.3,
-///   96.8 / 40.2. At full throttle with reheat nothing is left to add: the best engine's
+/// - dry (8 flights, the throttle engineer's): forward 36.7 / 0 at 2.0, 51.0 / 0 at 3.0,
+///   168.8 / 0 at 3.5, reverse 107-118 / 64-82 at 2.0-3.0: the ramjet at throttle 1 is rich
+///   (80 kN at Mach 2.9) and the dry turbofan gives 9-34 kN, the throttle's two meanings
+///   (issue 14 item 4); forward at 2.5 (2.57 / 0) and reverse at 3.5 (3.33 / 0, held) meet
+///   the criteria today;
+/// - reverse at 2.0 (8 flights with reheat): 135-140 / 0 at 0.05 Mach/s (30-70 kPa,
+///   1-50 ms), 137.6 / 0 at 0.1 Mach/s (blow-out as for the CI grid); 18.0 / 7.7 at constant
+///   Mach and 19.7 / 7.3 at 0.005 Mach/s (no blow-out: the turbofan's thrust rises above the
+///   choking-limited ramjet's 44 kN faster than its lever and spools come down);
+/// - transition.Mach 2.5 at 0.05 and 0.1 Mach/s (12 flights): forward 5.55 / 7.18 (50 kPa),
+///   5.55 / 7.57 (30), 5.55 / 7.18 (70), 5.64 / 7.22 (1 ms), 5.46 / 7.11 (50 ms), 11.1 / 15.0
+///   (0.1 Mach/s); reverse 7.7 / 18.3, 7.7 / 18.1, 7.7 / 21.1, 7.6 / 18.2, 7.8 / 18.4,
+///   18.0 / 36.9. At full throttle with reheat nothing is left to add: the best engine's
 ///   steady thrust along the 50 kPa path ([`full_throttle_envelope`]) falls from 83.4 kN
 ///   (turbofan, Mach 2.5) to 77.4 kN (ramjet, 3.1) forward, 7.2 % (the after-drop there),
 ///   and from 86.2 kN (ramjet, 2.4) to 70 kN (turbofan, 1.9) in reverse, 19 %;
-/// - 0.1 Mach/s at 3.0 and 3.5 (4 flights): forward 8.1 / 0 and 7.1 / 0 (the turbofan's
-///   thrust lapse, 3 % per 0.1 Mach, through the 0.5 s ignition delay while the valve waits
-///   for a ramjet with 0.4 % of the air), reverse 37.0 / 35.9 and 10.4 / 1.0 (the flight
-///   crosses the hysteresis band in 1 s, the turbofan's 5 s spool-up from standby is not done
-///   at the trigger, and the ramjet alone loses thrust with Mach);
-/// - forward at 1 ms steps at 3.0 and 3.5 (2 flights): 5.76 / 0 and 5.29 / 0 (4.60 and 3.58
-///   at 20 ms).
+/// - 0.1 Mach/s at 3.0 (2 flights): forward 6.28 / 0 (the turbofan's thrust lapse, 3 % per
+///   0.1 Mach, through the 0.5 s ignition delay and the 5 s stroke), reverse 5.98 / 11.87
+///   (the turbofan relit ahead of the band is ready at the trigger; the path's thrust falls
+///   from the ramjet's 80 kN at Mach 2.9 to the turbofan's 70 kN at 1.9 over the stroke and
+///   the 5 s after it).
 #[test]
 #[ignore = "criteria not met yet on these flights: see the table it prints"]
 fn full_throttle_not_yet_met() {
     let flights = full_throttle_flights(false);
-    assert_eq!(flights.len(), 34);
+    assert_eq!(flights.len(), 30);
     run(&flights);
 }
 
 /// The dense family ([`dense_family`], 336 flights), printed with the largest deviation per
 /// transition Mach number and direction (docs/tbcc.md's table); it fails where the coarse
-/// families do. About 3 min in release.
+/// families do (166 of 336 meet the criteria). About 4 min in release.
 #[test]
 #[ignore = "dense sweep for docs/tbcc.md: several minutes"]
 fn dense_transition_family() {
