@@ -207,7 +207,9 @@ struct JumpEquation<'a> {
     t1: f64,
     p1: f64,
     rho1: f64,
-    props1: super::thermo::Props,
+    /// h(T1) and cp(T1).
+    h1: f64,
+    cp1: f64,
     /// u1^2.
     u2: f64,
     /// Normal momentum flux rho1 u1^2.
@@ -221,14 +223,15 @@ impl JumpEquation<'_> {
         let rho_r = rho1 * self.gas.gas_constant();
         let t2 = (p1 + m * (1.0 - eps)) * eps / rho_r;
         let dt2 = (p1 + m * (1.0 - 2.0 * eps)) / rho_r;
-        let props2 = self.gas.props_unchecked(t2);
+        // h, cp and dcp/dT only: the entropy function's logarithm is not needed here.
+        let (h2, cp2, dcp2) = self.gas.enthalpy_and_derivatives_unchecked(t2);
         let dt = t2 - t1;
         // Divided difference of h between T1 and T2 and its derivative in T2.
         let (slope, dslope) = if dt.abs() > 1e-7 * t1 {
-            let slope = (props2.h - self.props1.h) / dt;
-            (slope, (props2.cp - slope) / dt)
+            let slope = (h2 - self.h1) / dt;
+            (slope, (cp2 - slope) / dt)
         } else {
-            (0.5 * (self.props1.cp + props2.cp), 0.5 * props2.dcp_dt)
+            (0.5 * (self.cp1 + cp2), 0.5 * dcp2)
         };
         let factor = (m * eps - p1) / rho_r;
         let value = slope * factor - 0.5 * self.u2 * (1.0 + eps);
@@ -251,8 +254,8 @@ fn thermally_perfect_density_ratio(
     u1: f64,
 ) -> GasResult<(f64, f64)> {
     let r = gas.gas_constant();
-    let props1 = gas.props_unchecked(t1);
-    let gamma1 = props1.cp / (props1.cp - r);
+    let (h1, cp1, _) = gas.enthalpy_and_derivatives_unchecked(t1);
+    let gamma1 = cp1 / (cp1 - r);
     let u2 = u1 * u1;
     if u2 <= gamma1 * r * t1 {
         return Ok((1.0, 0.0));
@@ -262,7 +265,8 @@ fn thermally_perfect_density_ratio(
         t1,
         p1,
         rho1,
-        props1,
+        h1,
+        cp1,
         u2,
         m: rho1 * u2,
     };
@@ -460,13 +464,14 @@ mod tests {
                     continue;
                 };
                 let m = rho1 * u1 * u1;
-                let props1 = gas.props_unchecked(t1);
+                let (h1, cp1, _) = gas.enthalpy_and_derivatives_unchecked(t1);
                 let equation = JumpEquation {
                     gas: &gas,
                     t1,
                     p1,
                     rho1,
-                    props1,
+                    h1,
+                    cp1,
                     u2: u1 * u1,
                     m,
                 };

@@ -796,29 +796,101 @@ const MAX_OVERTURN_EVALUATIONS: usize = 60;
 /// Whether every oblique shock of `compression` is attached and the dividing streamline
 /// starts in the free stream above the ramp tip.
 fn attached(compression: &Compression) -> bool {
-    compression
-        .shock_system
+    first_unattached_shock(&compression.shock_system).is_none()
+        && compression.capture.mass_flow_ratio > 0.0
+}
+
+/// The first oblique shock of `system`, in the order of the stream, that is not an attached
+/// wave: detached (a normal shock) or with a subsonic stream ahead of it.
+fn first_unattached_shock(system: &ShockSystem) -> Option<usize> {
+    system
         .oblique
         .iter()
-        .all(|zone| zone.wave_angle > 0.0 && zone.wave_angle < 0.5 * std::f64::consts::PI)
-        && compression.capture.mass_flow_ratio > 0.0
+        .position(|zone| !(zone.wave_angle > 0.0 && zone.wave_angle < 0.5 * std::f64::consts::PI))
+}
+
+/// Attachment margin of oblique shock `shock` of `system`: its upstream stream's maximum
+/// deflection less its deflection, rad (negative where it detaches; the maximum is taken as
+/// 0 ahead of a subsonic stream, its value at Mach 1).
+fn attachment_margin(system: &ShockSystem, shock: usize) -> Result<f64, InletError> {
+    let upstream = if shock == 0 {
+        system.free_stream
+    } else {
+        system.oblique[shock - 1]
+    };
+    let max_deflection = if upstream.state.mach > 1.0 {
+        crate::gas::shock::max_deflection(&upstream.station, upstream.state.mach)?.deflection
+    } else {
+        0.0
+    };
+    Ok(max_deflection - system.deflections[shock])
+}
+
+/// The over-turn's guide to its attachment limit at a compression where a shock is not
+/// attached: the cowl shock's attachment margin (< 0) where the cowl shock is the one that
+/// fails, else its lowest value, minus its deflection (every stream behind the failing
+/// shock being subsonic); `None` when every shock is attached (the capture misses the ramp
+/// tip). The margin falls smoothly and monotonically as the first ramp turns further
+/// (each stream ahead of the cowl slows), so a regula-falsi search on it locates the
+/// limit in a few compressions where bisecting attached/detached took 41.
+fn cowl_guide(system: &ShockSystem) -> Result<Option<f64>, InletError> {
+    Ok(match first_unattached_shock(system) {
+        Some(COWL_SHOCK) => Some(attachment_margin(system, COWL_SHOCK)?),
+        Some(_) => Some(-system.deflections[COWL_SHOCK]),
+        None => None,
+    })
+}
+
+/// The Illinois regula-falsi point (Dowell & Jarratt 1971) of the bracket `low`, `high`
+/// with the values `at_low`, `at_high` of opposite signs, or its midpoint where the secant
+/// leaves it.
+fn falsi_or_middle((low, at_low): (f64, f64), (high, at_high): (f64, f64)) -> f64 {
+    let falsi = (low * at_high - high * at_low) / (at_high - at_low);
+    if falsi > low && falsi < high {
+        falsi
+    } else {
+        0.5 * (low + high)
+    }
+}
+
+/// The upper end of the over-turn's bracket.
+#[derive(Clone, Copy)]
+enum UpperEnd {
+    /// Attached: the supply it leaves undumpable (<= 0).
+    Matched(f64),
+    /// A shock is not attached there: the cowl guide ([`cowl_guide`]), if known.
+    Unattached(Option<f64>),
+}
+
+/// Which end of the over-turn's bracket a step moved.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Move {
+    /// The lower end, to an attached fraction still short.
+    Low,
+    /// The upper end, to an attached fraction that meets the demand.
+    Matched,
+    /// The upper end, to a fraction where a shock is not attached.
+    Unattached,
 }
 
 /// Matches the capture to a demand the bypass doors cannot make up: the first ramp turns
 /// beyond its schedule `scheduled` (by up to [`MAX_FIRST_RAMP_OVERTURN`], every ramp
-/// and cowl shock attached: a detaching shock would turn into a normal one at once) until `undumpable` (the supply the doors cannot take, kg/s) vanishes;
-/// when it cannot, the largest attached over-turn. `scheduled_compression` is the
-/// compression at the schedule, `compress` the compression at given deflections.
+/// and cowl shock attached: a detaching shock would turn into a normal one at once) until
+/// `undumpable` (the supply the doors cannot take, kg/s) vanishes; when it cannot, the
+/// largest attached over-turn. `scheduled_compression` is the compression at the
+/// schedule, `compress` the compression at given deflections.
 ///
-/// The full over-turn is tried first: attached and still short, it is the answer (at a
-/// demand far below the supply, the common case). Else the root is bracketed between a
-/// fraction that leaves supply undumpable and one that does not or detaches a shock; the
-/// next fraction is the Illinois regula-falsi point (Dowell & Jarratt 1971) while both
-/// ends have values and the midpoint while the upper end is detached, so that an
-/// attachment limit is bisected as before. It ends at the bracket width
-/// [`OVERTURN_FRACTION_TOLERANCE`] or at a matched compression whose undumpable supply is
-/// within [`CRITICAL_TOLERANCE`] times 1e-3 of the supply (issue 17: these replace 40
-/// bisections of the fraction in all but the attachment limit).
+/// The first ramp's own attachment limit is known without a compression (its margin is
+/// linear in the over-turn), and behind it every stream is subsonic. The full over-turn is
+/// tried first when it lies within that limit: attached and still short, it is the answer.
+/// Else the root is bracketed between a fraction that leaves supply undumpable and one
+/// that does not or has a shock that is not attached. While the upper end is attached the
+/// next fraction is the Illinois regula-falsi point of the undumpable supply; while it is
+/// not, the Illinois point of the cowl guide ([`cowl_guide`]; on the default climbs every
+/// over-turn at its limit ends at the cowl shock), the midpoint when no guide is known. It
+/// ends at the bracket width [`OVERTURN_FRACTION_TOLERANCE`] or at a matched compression
+/// whose undumpable supply is within [`CRITICAL_TOLERANCE`] times 1e-3 of the supply
+/// (issue 17).
 fn overturned_first_ramp(
     scheduled_compression: Compression,
     scheduled: &[f64; OBLIQUE_SHOCKS],
@@ -830,67 +902,100 @@ fn overturned_first_ramp(
         deflections[0] += fraction * MAX_FIRST_RAMP_OVERTURN;
         compress(&deflections)
     };
-    let tolerance = 1e-3 * CRITICAL_TOLERANCE * scheduled_compression.supply;
-    // The lower end (supply left undumpable) and the upper end with its value, if attached.
-    let (mut low, mut at_low) = (0.0, undumpable(&scheduled_compression));
-    let (mut high, mut at_high): (f64, Option<f64>) = (1.0, None);
-    let mut matched = None;
-    // The full over-turn first: attached and still short, it is the answer.
-    let full = at(1.0)?;
-    if attached(&full) {
-        let value = undumpable(&full);
-        if value > 0.0 {
-            return Ok(full);
+    // The upper end's state at `compression`.
+    let upper_end = |compression: &Compression| -> Result<UpperEnd, InletError> {
+        if attached(compression) {
+            Ok(UpperEnd::Matched(undumpable(compression)))
+        } else {
+            Ok(UpperEnd::Unattached(cowl_guide(&compression.shock_system)?))
         }
-        at_high = Some(value);
-        matched = Some(full);
-    }
+    };
+    let tolerance = 1e-3 * CRITICAL_TOLERANCE * scheduled_compression.supply;
+    let first_ramp_limit =
+        attachment_margin(&scheduled_compression.shock_system, 0)? / MAX_FIRST_RAMP_OVERTURN;
+    // The lower end (attached, supply left undumpable) with its value and its cowl
+    // margin (computed when needed).
+    let (mut low, mut at_low) = (0.0, undumpable(&scheduled_compression));
+    let mut low_margin = None;
     let mut short = scheduled_compression;
-    // Which end the last step moved: Illinois halves the value of an end kept twice.
-    let mut moved_low = None;
+    let mut matched = None;
+    let (mut high, mut upper) = if first_ramp_limit < 1.0 {
+        (
+            first_ramp_limit,
+            UpperEnd::Unattached(Some(-scheduled[COWL_SHOCK])),
+        )
+    } else {
+        let full = at(1.0)?;
+        let upper = upper_end(&full)?;
+        match upper {
+            // The full over-turn attached and still short: the answer.
+            UpperEnd::Matched(value) if value > 0.0 => return Ok(full),
+            UpperEnd::Matched(_) => matched = Some(full),
+            UpperEnd::Unattached(_) => {}
+        }
+        (1.0, upper)
+    };
+    // The end the last step moved: Illinois halves the value of an end kept twice.
+    let mut last_move = None;
     for _ in 0..MAX_OVERTURN_EVALUATIONS {
         if high - low <= OVERTURN_FRACTION_TOLERANCE {
             break;
         }
-        let middle = 0.5 * (low + high);
-        let next = match at_high {
-            Some(at_high) => {
-                let falsi = (low * at_high - high * at_low) / (at_high - at_low);
-                if falsi > low && falsi < high {
-                    falsi
-                } else {
-                    middle
-                }
+        let next = match upper {
+            UpperEnd::Matched(at_high) => falsi_or_middle((low, at_low), (high, at_high)),
+            UpperEnd::Unattached(Some(at_high)) => {
+                let margin = match low_margin {
+                    Some(margin) => margin,
+                    None => attachment_margin(&short.shock_system, COWL_SHOCK)?,
+                };
+                low_margin = Some(margin);
+                falsi_or_middle((low, margin), (high, at_high))
             }
-            None => middle,
+            UpperEnd::Unattached(None) => 0.5 * (low + high),
         };
         let compression = at(next)?;
-        if !attached(&compression) {
-            (high, at_high) = (next, None);
-            moved_low = None;
-            continue;
+        let end = upper_end(&compression)?;
+        let this_move = match end {
+            UpperEnd::Matched(value) if value > 0.0 => {
+                (low, at_low) = (next, value);
+                short = compression;
+                low_margin = None;
+                if last_move == Some(Move::Low) {
+                    upper = halved(upper);
+                }
+                Move::Low
+            }
+            UpperEnd::Matched(value) => {
+                matched = Some(compression);
+                if value >= -tolerance {
+                    break;
+                }
+                if last_move == Some(Move::Matched) {
+                    at_low *= 0.5;
+                }
+                Move::Matched
+            }
+            UpperEnd::Unattached(_) => {
+                if last_move == Some(Move::Unattached) {
+                    low_margin = low_margin.map(|margin| 0.5 * margin);
+                }
+                Move::Unattached
+            }
+        };
+        if this_move != Move::Low {
+            (high, upper) = (next, end);
         }
-        let value = undumpable(&compression);
-        if value > 0.0 {
-            (low, at_low) = (next, value);
-            short = compression;
-            if moved_low == Some(true) {
-                at_high = at_high.map(|v| 0.5 * v);
-            }
-            moved_low = Some(true);
-        } else {
-            (high, at_high) = (next, Some(value));
-            matched = Some(compression);
-            if value >= -tolerance {
-                break;
-            }
-            if moved_low == Some(false) {
-                at_low *= 0.5;
-            }
-            moved_low = Some(false);
-        }
+        last_move = Some(this_move);
     }
     Ok(matched.unwrap_or(short))
+}
+
+/// `end` with its value halved (the Illinois step on a kept end).
+fn halved(end: UpperEnd) -> UpperEnd {
+    match end {
+        UpperEnd::Matched(value) => UpperEnd::Matched(0.5 * value),
+        UpperEnd::Unattached(margin) => UpperEnd::Unattached(margin.map(|margin| 0.5 * margin)),
+    }
 }
 
 /// Operating point of the terminal shock and flow split.
@@ -909,4 +1014,92 @@ fn ramp_wave_angles(system: &ShockSystem) -> [f64; RAMP_SHOCKS] {
         *angle = zone.wave_angle;
     }
     angles
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Over the family of supersonic flight Mach numbers below design, altitudes and spill
+    /// demands, the over-turn is attached, and where it stops short of the demand below the
+    /// full 8 deg it lies within the bracket tolerance of the attachment limit that bisecting
+    /// the attached test 50 times finds (what the cowl guide replaced).
+    #[test]
+    fn an_overturn_short_of_its_demand_stops_at_the_bisected_attachment_limit() {
+        let inlet = Inlet::default_thermally_perfect().unwrap();
+        let (mut limits, mut worst) = (0, 0.0_f64);
+        for altitude in [5e3, 10e3, 15e3, 20e3, 25e3] {
+            for mach in (0..=59).map(|i| 1.02 + 0.05 * f64::from(i)) {
+                let flight = FlightState::new(mach, altitude, 0.0).unwrap();
+                let critical = inlet.solve(&flight, EngineDemand::Critical).unwrap();
+                let air = FlowStation::from_static(
+                    inlet.gas_model.air(),
+                    1.0,
+                    flight.ambient.pressure,
+                    flight.ambient.temperature,
+                    mach,
+                )
+                .unwrap();
+                let capture_area_flow =
+                    air.static_from_mach(mach).unwrap().mass_flux * inlet.parameters.capture_area;
+                let scheduled = inlet.scheduled_deflections(mach);
+                let at = |fraction: f64| {
+                    let mut deflections = scheduled;
+                    deflections[0] += fraction * MAX_FIRST_RAMP_OVERTURN;
+                    inlet
+                        .compression(
+                            &air,
+                            mach,
+                            capture_area_flow,
+                            inlet.bleed_fraction(mach),
+                            &deflections,
+                        )
+                        .unwrap()
+                };
+                let (mut attached_end, mut unattached_end) = (0.0, 1.0);
+                if attached(&at(1.0)) {
+                    continue;
+                }
+                for _ in 0..50 {
+                    let middle = 0.5 * (attached_end + unattached_end);
+                    if attached(&at(middle)) {
+                        attached_end = middle;
+                    } else {
+                        unattached_end = middle;
+                    }
+                }
+                let corrected_per_physical =
+                    (air.total_temperature() / CORRECTED_FLOW_REFERENCE_TEMPERATURE).sqrt()
+                        * CORRECTED_FLOW_REFERENCE_PRESSURE;
+                for factor in [0.3, 0.5, 0.7, 0.85] {
+                    let corrected = factor * critical.engine_corrected_flow;
+                    let solution = inlet
+                        .solve(&flight, EngineDemand::CorrectedFlow(corrected))
+                        .unwrap();
+                    let fraction = (solution.shock_system.deflections[0] - scheduled[0])
+                        / MAX_FIRST_RAMP_OVERTURN;
+                    let compression = at(fraction);
+                    assert!(attached(&compression), "M {mach} {altitude} m x{factor}");
+                    let undumpable = compression.supply
+                        - inlet.parameters.bypass_capacity * compression.geometric_capture_flow
+                        - corrected
+                            * compression.shock_system.recovery
+                            * inlet.parameters.subsonic_diffuser_recovery
+                            * air.total_pressure()
+                            / corrected_per_physical;
+                    if fraction > 0.0 && undumpable > 1e-9 * compression.supply {
+                        limits += 1;
+                        let distance = (fraction - attached_end).abs();
+                        worst = worst.max(distance);
+                        assert!(
+                            distance <= 2.0 * OVERTURN_FRACTION_TOLERANCE,
+                            "M {mach} {altitude} m x{factor}: {fraction} against {attached_end}"
+                        );
+                    }
+                }
+            }
+        }
+        println!("{limits} over-turns at their limit; worst distance {worst:e}");
+        assert!(limits > 100, "{limits}");
+    }
 }
