@@ -527,13 +527,7 @@ impl Inlet {
         }
         let p = &self.parameters;
         let mach = flight.mach;
-        let unit_stream = FlowStation::from_static(
-            self.gas_model.air(),
-            1.0,
-            flight.ambient.pressure,
-            flight.ambient.temperature,
-            mach,
-        )?;
+        let unit_stream = self.unit_stream(&flight)?;
         let free_stream_static = unit_stream.static_from_mach(mach)?;
         let capture_area_flow = free_stream_static.mass_flux * p.capture_area;
         let pi_d = p.subsonic_diffuser_recovery;
@@ -671,6 +665,17 @@ impl Inlet {
             terminal_shock_expelled: operating.expelled,
             unstart: operating.expelled && mach >= p.schedule_start_mach,
         })
+    }
+
+    /// The free stream of `flight` carrying 1 kg/s.
+    fn unit_stream(&self, flight: &FlightState) -> Result<FlowStation, InletError> {
+        Ok(FlowStation::from_static(
+            self.gas_model.air(),
+            1.0,
+            flight.ambient.pressure,
+            flight.ambient.temperature,
+            flight.mach,
+        )?)
     }
 
     /// The external compression at `deflections` in the free stream `unit_stream` at
@@ -1032,14 +1037,7 @@ mod tests {
             for mach in (0..=59).map(|i| 1.02 + 0.05 * f64::from(i)) {
                 let flight = FlightState::new(mach, altitude, 0.0).unwrap();
                 let critical = inlet.solve(&flight, EngineDemand::Critical).unwrap();
-                let air = FlowStation::from_static(
-                    inlet.gas_model.air(),
-                    1.0,
-                    flight.ambient.pressure,
-                    flight.ambient.temperature,
-                    mach,
-                )
-                .unwrap();
+                let air = inlet.unit_stream(&flight).unwrap();
                 let capture_area_flow =
                     air.static_from_mach(mach).unwrap().mass_flux * inlet.parameters.capture_area;
                 let scheduled = inlet.scheduled_deflections(mach);
