@@ -1,10 +1,11 @@
 //! Shared divergent nozzle: constant-pressure mixing of the two exhausts (mass, energy
 //! and momentum conserved to 1e-10; Keenan, Neumann & Lustwerk 1950 mixing model), the
 //! one-stream limits equal to the single-stream `gas::Nozzle`, and the lossless mixing of
-//! two identical streams.
+//! two identical streams; with equilibrium chemistry the same, the mixing on the streams'
+//! sensible enthalpies with the mixed stream at equilibrium.
 
 use tbcc::flight::FlightState;
-use tbcc::gas::{FlowStation, GasModel, Nozzle};
+use tbcc::gas::{Chemistry, FlowStation, GasModel, Isentrope, Nozzle};
 use tbcc::inlet::{EngineDemand, Inlet};
 use tbcc::installation::{InstallationError, NozzleStream, SharedNozzle, SharedNozzleParameters};
 use tbcc::ramjet::{Ramjet, RamjetParameters};
@@ -16,8 +17,12 @@ fn model() -> GasModel {
 }
 
 fn nozzle(max_exit_area: f64) -> SharedNozzle {
+    nozzle_with(model(), max_exit_area)
+}
+
+fn nozzle_with(model: GasModel, max_exit_area: f64) -> SharedNozzle {
     SharedNozzle::new(
-        model(),
+        model,
         SharedNozzleParameters {
             max_exit_area,
             max_area_ratio: 12.0,
@@ -163,7 +168,7 @@ fn identical_streams_mix_without_loss() {
 #[test]
 fn ramjet_alone_through_the_shared_nozzle_matches_the_ramjet_nozzle() {
     // Behind the default inlet at Mach 3, 18 km; shared section as large as the ramjet's
-    // own variable nozzle (area ratio 12, no geometric cap).
+    // own variable nozzle (area ratio 12, no geometric cap); frozen and equilibrium.
     let inlet = Inlet::default_thermally_perfect().unwrap();
     let flight = FlightState::new(3.0, 18_000.0, 0.0).unwrap();
     let solution = inlet.solve(&flight, EngineDemand::Critical).unwrap();
@@ -173,24 +178,148 @@ fn ramjet_alone_through_the_shared_nozzle_matches_the_ramjet_nozzle() {
         .unwrap()
         .flow_area(entry.mass_flow())
         .unwrap();
-    let ramjet = Ramjet::new(model(), RamjetParameters::with_combustor_area(area)).unwrap();
-    let run = ramjet
-        .solve(
-            &entry,
-            solution.free_stream_static.velocity,
-            flight.ambient.pressure,
-            0.8,
-        )
+    for (chemistry, tolerance) in [(Chemistry::Frozen, 1e-9), (Chemistry::Equilibrium, 1e-7)] {
+        let model = model().with_chemistry(chemistry);
+        let ramjet = Ramjet::new(model, RamjetParameters::with_combustor_area(area)).unwrap();
+        let run = ramjet
+            .solve(
+                &entry,
+                solution.free_stream_static.velocity,
+                flight.ambient.pressure,
+                0.8,
+            )
+            .unwrap();
+        let stream = NozzleStream {
+            station: run.combustor_exit,
+            throat_area: run.nozzle_throat_area,
+        };
+        let shared = nozzle_with(model, 1e4)
+            .solve(None, Some(&stream), flight.ambient.pressure)
+            .unwrap();
+        assert!(
+            relative(shared.exit_area, run.nozzle_exit_area) < tolerance,
+            "{chemistry:?}"
+        );
+        assert!(
+            relative(shared.nozzle.gross_thrust, run.nozzle.gross_thrust) < tolerance,
+            "{chemistry:?}: {} {}",
+            shared.nozzle.gross_thrust,
+            run.nozzle.gross_thrust
+        );
+    }
+}
+
+/// A choked stream of equilibrium chemistry (throat at the shifting-equilibrium sonic
+/// point): flow, total pressure, total temperature, fuel-air ratio.
+fn equilibrium_stream(flow: f64, pt: f64, tt: f64, fuel_air_ratio: f64) -> NozzleStream {
+    let gas = model().gas(fuel_air_ratio).unwrap();
+    let station =
+        FlowStation::from_total_temperature_in(Chemistry::Equilibrium, gas, flow, pt, tt).unwrap();
+    let throat_area = Isentrope::new(&station, Chemistry::Equilibrium)
+        .unwrap()
+        .sonic_state()
+        .unwrap()
+        .flow_area(flow)
         .unwrap();
-    let stream = NozzleStream {
-        station: run.combustor_exit,
-        throat_area: run.nozzle_throat_area,
-    };
-    let shared = nozzle(1e4)
-        .solve(None, Some(&stream), flight.ambient.pressure)
+    NozzleStream {
+        station,
+        throat_area,
+    }
+}
+
+#[test]
+fn equilibrium_mixing_conserves_and_reduces_to_one_stream() {
+    let equilibrium = model().with_chemistry(Chemistry::Equilibrium);
+    let shared = nozzle_with(equilibrium, 10.0);
+    let (t, r) = (
+        equilibrium_stream(50.0, 2.0e5, 900.0, 0.02),
+        equilibrium_stream(40.0, 1.5e5, 2200.0, 0.05),
+    );
+    // The turbofan's air stream frozen (a windmilling turbofan's duct), the ramjet's at
+    // equilibrium: one sensible scale; the engine sizes every throat on the shifting
+    // isentrope.
+    let mut cold = stream(50.0, 2.0e5, 600.0, 0.0);
+    cold.throat_area = Isentrope::new(&cold.station, Chemistry::Equilibrium)
+        .unwrap()
+        .sonic_state()
+        .unwrap()
+        .flow_area(50.0)
         .unwrap();
-    assert!(relative(shared.exit_area, run.nozzle_exit_area) < 1e-9);
-    assert!(relative(shared.nozzle.gross_thrust, run.nozzle.gross_thrust) < 1e-9);
+    for (first, label) in [
+        (t, "equilibrium + equilibrium"),
+        (cold, "frozen air + equilibrium"),
+    ] {
+        let solution = shared
+            .solve(Some(&first), Some(&r), AMBIENT_PRESSURE)
+            .unwrap();
+        let (at_t, at_r) = (
+            solution.turbofan_at_mixing.unwrap(),
+            solution.ramjet_at_mixing.unwrap(),
+        );
+        let (wt, wr) = (first.station.mass_flow(), r.station.mass_flow());
+        let mixed = solution.mixed;
+        assert_eq!(mixed.chemistry(), Chemistry::Equilibrium);
+        assert_eq!(mixed.mass_flow(), wt + wr);
+        let energy_in = wt * first.station.total_enthalpy() + wr * r.station.total_enthalpy();
+        assert!(
+            relative(mixed.mass_flow() * mixed.total_enthalpy(), energy_in) < 1e-10,
+            "{label}"
+        );
+        let momentum_in = wt * at_t.velocity + wr * at_r.velocity;
+        let momentum = mixed.mass_flow() * solution.mixed_static.velocity;
+        assert!(
+            relative(momentum, momentum_in) < 1e-7,
+            "{label}: {momentum} {momentum_in}"
+        );
+        for p in [at_t.pressure, at_r.pressure, solution.mixed_static.pressure] {
+            assert!(relative(p, solution.mixing_pressure) < 1e-10, "{label}");
+        }
+        assert!(
+            mixed.total_pressure() < (wt * first.station.total_pressure() + wr * 1.5e5) / (wt + wr)
+        );
+        assert!(
+            relative(solution.nozzle.mass_flow, wt + wr) < 1e-7,
+            "{label}"
+        );
+        let frozen = nozzle(10.0)
+            .solve(
+                Some(&stream(
+                    wt,
+                    first.station.total_pressure(),
+                    first.station.total_temperature(),
+                    first.station.fuel_air_ratio(),
+                )),
+                Some(&stream(wr, 1.5e5, 2200.0, 0.05)),
+                AMBIENT_PRESSURE,
+            )
+            .unwrap();
+        println!(
+            "{label}: mixed Tt {:.2} K, pt {:.0} Pa, gross thrust {:.0} N (frozen mixing and expansion: {:.2} K, {:.0} Pa, {:.0} N)",
+            mixed.total_temperature(),
+            mixed.total_pressure(),
+            solution.nozzle.gross_thrust,
+            frozen.mixed.total_temperature(),
+            frozen.mixed.total_pressure(),
+            frozen.nozzle.gross_thrust
+        );
+    }
+    // One stream: its own nozzle.
+    let alone = shared.solve(None, Some(&r), AMBIENT_PRESSURE).unwrap();
+    let reference = Nozzle::new(r.throat_area, alone.exit_area, 0.98)
+        .unwrap()
+        .with_chemistry(Chemistry::Equilibrium)
+        .solve(&r.station, AMBIENT_PRESSURE)
+        .unwrap();
+    assert!(relative(alone.effective_throat_area, r.throat_area) < 1e-7);
+    assert!(relative(alone.mixed.total_pressure(), r.station.total_pressure()) < 1e-8);
+    assert!(relative(alone.nozzle.gross_thrust, reference.gross_thrust) < 1e-7);
+    // Two halves of one stream mix without loss.
+    let half = equilibrium_stream(30.0, 1.8e5, 1500.0, 0.03);
+    let halves = shared
+        .solve(Some(&half), Some(&half), AMBIENT_PRESSURE)
+        .unwrap();
+    assert!(relative(halves.mixed.total_pressure(), 1.8e5) < 1e-8);
+    assert!(relative(halves.mixed.total_temperature(), 1500.0) < 1e-8);
 }
 
 #[test]

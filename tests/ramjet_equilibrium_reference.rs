@@ -1,4 +1,5 @@
-//! The ramjet with equilibrium chemistry (burner and shifting-equilibrium nozzle) against an
+//! The ramjet with equilibrium chemistry (burner, Rayleigh heat addition of the reacting
+//! gas and shifting-equilibrium nozzle) against an
 //! independent chemical-equilibrium ramjet cycle (Cantera's solver on the NASA Glenn data,
 //! scripts/equilibrium_ramjet_reference.py -> tests/data/equilibrium_ramjet.json) with the
 //! same losses, Mach 2-5 at a combustor exit total temperature of 1900 K: fuel-air ratio
@@ -16,7 +17,9 @@ fn reference() -> Value {
     serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
 }
 
-/// The ramjet at the equivalence ratio whose combustor exit is at `target` K (bisection).
+/// The ramjet at the equivalence ratio whose combustor exit enthalpy is at `target` K at
+/// the flame holders' total pressure, as the reference defines Tt4 (bisection; the
+/// reacting exit itself sits at the lower pt4, a fraction of a kelvin cooler).
 fn at_exit_temperature(
     ramjet: &Ramjet,
     entry: &FlowStation,
@@ -28,7 +31,12 @@ fn at_exit_temperature(
     let (mut low, mut high) = (ramjet.parameters().lean_limit, 1.0);
     for _ in 0..60 {
         let mid = 0.5 * (low + high);
-        if run(mid).combustor_exit.total_temperature() < target {
+        let s = run(mid);
+        let burner_exit = s
+            .combustor_exit
+            .with_total_pressure(s.flame_holder_exit.total_pressure())
+            .unwrap();
+        if burner_exit.total_temperature() < target {
             low = mid;
         } else {
             high = mid;

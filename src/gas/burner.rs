@@ -35,9 +35,10 @@
 //! 1 - eta). The fuel-air ratio for a target exit temperature is found by regula falsi
 //! (Illinois) on f2 between f1 and stoichiometric; the exit temperature for a given fuel
 //! flow is the table's HP inverse. The exit station returned is the frozen gas of f2 at
-//! that temperature (the ramjet's Rayleigh line works on it); the turbofan's combustor
-//! puts it on equilibrium thermodynamics ([`FlowStation::in_chemistry`]) for the elements
-//! downstream.
+//! that temperature; the turbofan's combustor puts it on equilibrium thermodynamics
+//! ([`FlowStation::in_chemistry`]) for the elements downstream, and the ramjet takes its
+//! equilibrium enthalpy as the end of the reacting gas's Rayleigh line
+//! ([`super::equilibrium::reacting_rayleigh_heat_addition`]).
 
 use super::equilibrium::{shared_table, EquilibriumFuel, EquilibriumTable};
 use super::error::{GasError, GasResult};

@@ -191,10 +191,27 @@ impl Nozzle {
     pub fn solve(&self, inlet: &FlowStation, back_pressure: f64) -> GasResult<NozzleSolution> {
         let pt = inlet.total_pressure();
         RangeError::check("nozzle back pressure, Pa", back_pressure, 0.0, pt)?;
-        if let Isentrope::Shifting(isentrope) = Isentrope::new(inlet, self.chemistry)? {
-            return self.solve_shifting(&isentrope, inlet, back_pressure);
+        self.solve_along(
+            &Isentrope::new(inlet, self.chemistry)?,
+            inlet,
+            back_pressure,
+        )
+    }
+
+    /// [`Nozzle::solve`] on `isentrope`, the isentrope of `inlet` that the caller has
+    /// already built for sizing (its sonic state is solved once); its chemistry decides.
+    pub fn solve_along(
+        &self,
+        isentrope: &Isentrope,
+        inlet: &FlowStation,
+        back_pressure: f64,
+    ) -> GasResult<NozzleSolution> {
+        let pt = inlet.total_pressure();
+        RangeError::check("nozzle back pressure, Pa", back_pressure, 0.0, pt)?;
+        match isentrope {
+            Isentrope::Shifting(isentrope) => self.solve_shifting(isentrope, inlet, back_pressure),
+            Isentrope::Frozen(_) => self.solve_frozen(inlet, back_pressure),
         }
-        self.solve_frozen(inlet, back_pressure)
     }
 
     fn solve_frozen(&self, inlet: &FlowStation, back_pressure: f64) -> GasResult<NozzleSolution> {
@@ -251,8 +268,14 @@ impl Nozzle {
         let (a8, a9) = (self.throat_area, self.exit_area);
         let sonic = isentrope.sonic_state()?;
         let choked_flow = sonic.mass_flux * a8;
-        let subsonic_exit = isentrope.static_from_area(choked_flow, a9, FlowBranch::Subsonic)?;
-        if back_pressure >= subsonic_exit.pressure {
+        // The subsonic exit pressure is at least the sonic one: below that the nozzle is
+        // choked without solving for it.
+        let unchoked = back_pressure >= sonic.pressure
+            && back_pressure
+                >= isentrope
+                    .static_from_area(choked_flow, a9, FlowBranch::Subsonic)?
+                    .pressure;
+        if unchoked {
             let exit = isentrope.static_from_pressure(back_pressure)?;
             let flow = exit.mass_flux * a9;
             let throat = isentrope.static_from_area(flow, a8, FlowBranch::Subsonic)?;

@@ -19,7 +19,7 @@
 //! mass      W_m = sum W_i                     (composition merged: crate::cycle::merge)
 //! energy    W_m ht_m = sum W_i ht_i
 //! momentum  W_m V_m = sum W_i V_i             (constant pressure: no net pressure force)
-//! state     h(T_m) = ht_m - V_m^2/2,  p = p_m,  frozen merged composition
+//! state     h(T_m) = ht_m - V_m^2/2,  p = p_m,  merged composition
 //! ```
 //!
 //! The mixing loss is the entropy rise of this mixing (`pt_m` follows from `s0`). The
@@ -35,11 +35,17 @@
 //! expansion (its sonic area, the full-expansion area and the nozzle), follow the gas
 //! model's chemistry, with shifting equilibrium when that is equilibrium
 //! ([`crate::gas::Isentrope`]: the throat areas the turbofan sizes that way are then
-//! choked exactly); the mixing itself is written on the frozen merged gas.
+//! choked exactly). The mixing itself: frozen, on the frozen merged gas (each stream's
+//! frozen enthalpy); equilibrium, on the streams' sensible enthalpies (one scale for
+//! frozen and equilibrium stations, [`crate::gas::FlowStation`]) with the mixed static
+//! state in equilibrium at `p_m` (the table's HP inverse) and `pt_m` its isentropic
+//! stagnation with shifting equilibrium: the mixed station carries equilibrium chemistry
+//! (one stream: the stream itself).
 
 use super::InstallationError;
 use crate::cycle::merge::merged_gas;
 use crate::error::RangeError;
+use crate::gas::equilibrium::sensible;
 use crate::gas::{
     Chemistry, FlowBranch, FlowStation, GasError, GasModel, Isentrope, Nozzle, NozzleSolution,
     StaticState,
@@ -152,15 +158,23 @@ impl SharedNozzle {
             return Err(InstallationError::NoNozzleFlow);
         }
         let chemistry = self.gas_model.chemistry();
+        let isentrope_of =
+            |s: Option<NozzleStream>| s.map(|s| Isentrope::new(&s.station, chemistry)).transpose();
+        let isentropes = [isentrope_of(turbofan)?, isentrope_of(ramjet)?];
         let mut mixing_pressure = f64::INFINITY;
-        for stream in &streams {
-            mixing_pressure = mixing_pressure.min(throat_state(stream, chemistry)?.pressure);
+        for (stream, isentrope) in [turbofan, ramjet].iter().zip(&isentropes) {
+            if let (Some(stream), Some(isentrope)) = (stream, isentrope) {
+                mixing_pressure = mixing_pressure.min(throat_state(stream, isentrope)?.pressure);
+            }
         }
-        let at_mixing = |s: Option<NozzleStream>| {
-            s.map(|s| Isentrope::new(&s.station, chemistry)?.static_from_pressure(mixing_pressure))
+        let at_mixing = |isentrope: &Option<Isentrope>| {
+            isentrope
+                .as_ref()
+                .map(|i| i.static_from_pressure(mixing_pressure))
                 .transpose()
         };
-        let (turbofan_at_mixing, ramjet_at_mixing) = (at_mixing(turbofan)?, at_mixing(ramjet)?);
+        let (turbofan_at_mixing, ramjet_at_mixing) =
+            (at_mixing(&isentropes[0])?, at_mixing(&isentropes[1])?);
         let mut mass_flow = 0.0;
         let mut enthalpy_flow = 0.0;
         let mut momentum_flow = 0.0;
@@ -169,13 +183,15 @@ impl SharedNozzle {
             if let (Some(stream), Some(state)) = (stream, state) {
                 let flow = stream.station.mass_flow();
                 mass_flow += flow;
-                // Mixed on frozen products (an equilibrium turbofan exhaust's enthalpy
-                // holds its dissociation energy, which the frozen mixed station cannot).
+                // Frozen: on frozen products (an equilibrium exhaust's enthalpy holds its
+                // dissociation energy, which the frozen mixed station cannot);
+                // equilibrium: each station's sensible enthalpy, one scale for both.
                 enthalpy_flow += flow
-                    * stream
-                        .station
-                        .in_chemistry(Chemistry::Frozen)?
-                        .total_enthalpy();
+                    * match chemistry {
+                        Chemistry::Frozen => stream.station.in_chemistry(chemistry)?,
+                        Chemistry::Equilibrium => stream.station,
+                    }
+                    .total_enthalpy();
                 momentum_flow += flow * state.velocity;
                 inflow_area += state.flow_area(flow)?;
             }
@@ -183,13 +199,46 @@ impl SharedNozzle {
         let gas = merged_gas(&self.gas_model, streams.iter().map(|s| &s.station))?;
         let velocity = momentum_flow / mass_flow;
         let total_enthalpy = enthalpy_flow / mass_flow;
-        let temperature =
-            gas.temperature_from_enthalpy(total_enthalpy - 0.5 * velocity * velocity)?;
-        let mach = velocity / gas.speed_of_sound(temperature)?;
-        let mixed = FlowStation::from_static(gas, mass_flow, mixing_pressure, temperature, mach)?;
-        let mixed_static = mixed.static_from_pressure(mixing_pressure)?;
+        let static_enthalpy = total_enthalpy - 0.5 * velocity * velocity;
+        let (mixed, isentrope, mixed_static) = match chemistry {
+            Chemistry::Frozen => {
+                let temperature = gas.temperature_from_enthalpy(static_enthalpy)?;
+                let mach = velocity / gas.speed_of_sound(temperature)?;
+                let mixed =
+                    FlowStation::from_static(gas, mass_flow, mixing_pressure, temperature, mach)?;
+                let mixed_static = mixed.static_from_pressure(mixing_pressure)?;
+                (mixed, Isentrope::new(&mixed, chemistry)?, mixed_static)
+            }
+            // One stream: the mixing is the identity, exactly.
+            Chemistry::Equilibrium if streams.len() == 1 => {
+                let mixed = streams[0].station;
+                let isentrope = Isentrope::new(&mixed, chemistry)?;
+                let mixed_static = isentrope.static_from_pressure(mixing_pressure)?;
+                (mixed, isentrope, mixed_static)
+            }
+            Chemistry::Equilibrium => {
+                let f = gas.fuel_air_ratio();
+                let temperature = sensible::temperature_from_sensible_enthalpy(
+                    static_enthalpy,
+                    mixing_pressure,
+                    f,
+                )?;
+                let total_pressure =
+                    sensible::stagnation_pressure(temperature, mixing_pressure, f, total_enthalpy)?;
+                let mixed = FlowStation::from_total_enthalpy_in(
+                    chemistry,
+                    gas,
+                    mass_flow,
+                    total_pressure,
+                    total_enthalpy,
+                )?;
+                let isentrope = Isentrope::new(&mixed, chemistry)?;
+                let mixed_static =
+                    isentrope.static_from_pressure(mixing_pressure.min(total_pressure))?;
+                (mixed, isentrope, mixed_static)
+            }
+        };
         let mixed_area = mixed_static.flow_area(mass_flow)?;
-        let isentrope = Isentrope::new(&mixed, chemistry)?;
         let effective_throat_area = isentrope.sonic_state()?.flow_area(mass_flow)?;
         let back_pressure = ambient_pressure.min(mixed.total_pressure());
         let full_expansion = isentrope.static_from_pressure(back_pressure)?;
@@ -206,7 +255,7 @@ impl SharedNozzle {
             .max(effective_throat_area);
         let nozzle = Nozzle::new(effective_throat_area, exit_area, p.gross_thrust_coefficient)?
             .with_chemistry(chemistry)
-            .solve(&mixed, back_pressure)?;
+            .solve_along(&isentrope, &mixed, back_pressure)?;
         Ok(SharedNozzleSolution {
             mixing_pressure,
             turbofan_at_mixing,
@@ -222,14 +271,14 @@ impl SharedNozzle {
     }
 }
 
-/// Static state of `stream` at its own throat, expanding with `chemistry`: sonic when its
-/// flow fills the throat's choked flow, else the subsonic state on the throat area.
+/// Static state of `stream` at its own throat, expanding along `isentrope` (its own):
+/// sonic when its flow fills the throat's choked flow, else the subsonic state on the
+/// throat area.
 fn throat_state(
     stream: &NozzleStream,
-    chemistry: Chemistry,
+    isentrope: &Isentrope,
 ) -> Result<StaticState, InstallationError> {
     RangeError::check("stream throat area, m^2", stream.throat_area, 1e-9, 1e4)?;
-    let isentrope = Isentrope::new(&stream.station, chemistry)?;
     match isentrope.static_from_area(
         stream.station.mass_flow(),
         stream.throat_area,

@@ -23,7 +23,13 @@
 //!   ([`crate::gas::duct::rayleigh_heat_addition`]: the fuel is taken as mixed at entry,
 //!   at the entry total pressure and enthalpy, and the heat release
 //!   `q = h_t4 - h_t3,mix` added to that stream). More heat than brings the exit to
-//!   Mach 1 is thermal choking: [`RamjetError::ThermalChoking`] with the limit.
+//!   Mach 1 is thermal choking: [`RamjetError::ThermalChoking`] with the limit. With
+//!   equilibrium chemistry the burner's balance is the equilibrium one and the line is
+//!   that of the reacting gas, in chemical equilibrium at every static state from the
+//!   same entry (mass flux and impulse), to the burner's exit enthalpy; it chokes at the
+//!   equilibrium Mach number 1
+//!   ([`crate::gas::equilibrium::reacting_rayleigh_heat_addition`]), and the exit
+//!   station carries equilibrium chemistry.
 //! * Variable convergent-divergent nozzle 4-9: throat set to pass the flow choked at
 //!   station 4, exit area for full expansion to ambient pressure up to a largest area
 //!   ratio (default 12), [`crate::gas::Nozzle`] with gross thrust coefficient `C_fg`
@@ -35,9 +41,10 @@
 
 use crate::error::RangeError;
 use crate::gas::duct::{rayleigh_choking_heat, rayleigh_heat_addition, MIN_DUCT_INLET_MACH};
+use crate::gas::equilibrium::{reacting_rayleigh_heat_addition, ReactingRayleighExit};
 use crate::gas::{
-    Burner, FlowBranch, FlowStation, GasError, GasModel, Isentrope, Nozzle, NozzleSolution,
-    StaticState,
+    Burner, Chemistry, FlowBranch, FlowStation, GasError, GasModel, Isentrope, Nozzle,
+    NozzleSolution, StaticState,
 };
 
 /// Standard gravity for specific impulse, m/s^2.
@@ -246,34 +253,14 @@ impl Ramjet {
             (air_flow * flame_holder_exit.total_enthalpy()) / burnt.mass_flow(),
         )?;
         let mixed_entry = mixed.static_from_area(p.combustor_area, FlowBranch::Subsonic)?;
-        let heat_added = (burnt.total_enthalpy() - mixed.total_enthalpy()).max(0.0);
         // NaN fails too, as in the Rayleigh relation's own check.
         if mixed_entry.mach.is_nan() || mixed_entry.mach < MIN_DUCT_INLET_MACH {
             return Err(RamjetError::TooLittleAir {
                 entry_mach: mixed_entry.mach,
             });
         }
-        let duct =
-            rayleigh_heat_addition(&mixed, mixed_entry.mach, heat_added).map_err(|error| {
-                match error {
-                    GasError::ThermalChoking {
-                        heat_added,
-                        choking_heat_addition,
-                    } => RamjetError::ThermalChoking {
-                        heat_added,
-                        choking_heat_addition,
-                        entry_mach: mixed_entry.mach,
-                    },
-                    other => other.into(),
-                }
-            })?;
-        let (combustor_exit, combustor_exit_static) = (duct.exit, duct.exit_static);
-        let choking_heat_addition = match rayleigh_choking_heat(&mixed, mixed_entry.mach) {
-            Ok(heat) => Some(heat),
-            // Mach 1 lies beyond the gas model's temperature range: no choking within it.
-            Err(GasError::OutOfRange(_)) => None,
-            Err(other) => return Err(other.into()),
-        };
+        let heat_addition = self.heat_addition(&mixed, &mixed_entry, &burnt)?;
+        let combustor_exit = heat_addition.exit;
         let chemistry = self.gas_model.chemistry();
         let isentrope = Isentrope::new(&combustor_exit, chemistry)?;
         let sonic = isentrope.sonic_state()?;
@@ -292,7 +279,7 @@ impl Ramjet {
             p.nozzle_gross_thrust_coefficient,
         )?
         .with_chemistry(chemistry)
-        .solve(&combustor_exit, back_pressure)?;
+        .solve_along(&isentrope, &combustor_exit, back_pressure)?;
         let ram_drag = air_flow * flight_velocity;
         let net_thrust = nozzle.gross_thrust - ram_drag;
         let (thrust_specific_fuel_consumption, specific_impulse) =
@@ -311,10 +298,10 @@ impl Ramjet {
             equivalence_ratio,
             fuel_air_ratio,
             fuel_flow,
-            heat_added,
-            choking_heat_addition,
+            heat_added: heat_addition.heat_added,
+            choking_heat_addition: heat_addition.choking_heat_addition,
             combustor_exit,
-            combustor_exit_static,
+            combustor_exit_static: heat_addition.exit_static,
             total_pressure_ratio: combustor_exit.total_pressure() / entry.total_pressure(),
             nozzle_throat_area,
             nozzle_exit_area,
@@ -323,6 +310,47 @@ impl Ramjet {
             net_thrust,
             thrust_specific_fuel_consumption,
             specific_impulse,
+        })
+    }
+
+    /// Heat addition along the Rayleigh line from the fuel-mixed entry `mixed` (static
+    /// state `entry` on the combustor area) to the burner's exit enthalpy `burnt`: frozen
+    /// products, or the reacting gas at equilibrium with the gas model's equilibrium
+    /// chemistry ([`reacting_rayleigh_heat_addition`]).
+    fn heat_addition(
+        &self,
+        mixed: &FlowStation,
+        entry: &StaticState,
+        burnt: &FlowStation,
+    ) -> Result<ReactingRayleighExit, RamjetError> {
+        let choking = |error: GasError| match error {
+            GasError::ThermalChoking {
+                heat_added,
+                choking_heat_addition,
+            } => RamjetError::ThermalChoking {
+                heat_added,
+                choking_heat_addition,
+                entry_mach: entry.mach,
+            },
+            other => other.into(),
+        };
+        if self.gas_model.chemistry() == Chemistry::Equilibrium {
+            let exit_enthalpy = burnt.in_chemistry(Chemistry::Equilibrium)?.total_enthalpy();
+            return reacting_rayleigh_heat_addition(mixed, entry, exit_enthalpy).map_err(choking);
+        }
+        let heat_added = (burnt.total_enthalpy() - mixed.total_enthalpy()).max(0.0);
+        let duct = rayleigh_heat_addition(mixed, entry.mach, heat_added).map_err(choking)?;
+        let choking_heat_addition = match rayleigh_choking_heat(mixed, entry.mach) {
+            Ok(heat) => Some(heat),
+            // Mach 1 lies beyond the gas model's temperature range: no choking within it.
+            Err(GasError::OutOfRange(_)) => None,
+            Err(other) => return Err(other.into()),
+        };
+        Ok(ReactingRayleighExit {
+            exit: duct.exit,
+            exit_static: duct.exit_static,
+            heat_added,
+            choking_heat_addition,
         })
     }
 }

@@ -23,6 +23,12 @@
 //! error names the quantity. The static enthalpy of a returned [`StaticState`] is on the
 //! frozen gas's sensible scale (`h_t,sensible - V^2/2`) so that energy balances written
 //! on the station's sensible enthalpy stay consistent.
+//!
+//! Building an isentrope solves its sonic point; the last few built on a thread are kept
+//! and returned for a station of the same total state (bit for bit), so a sub-step that
+//! expands one exhaust twice (the ramjet's own nozzle and the shared nozzle) solves it once.
+
+use std::cell::RefCell;
 
 use super::table::shared_table;
 use super::EquilibriumTable;
@@ -42,6 +48,42 @@ const SUPERSONIC_SEARCH_STEP: f64 = std::f64::consts::LN_2 * 2.0;
 /// critical ratio is 0.53 at gamma 1.4 and 0.61 at gamma 1.1; shifting equilibrium
 /// lowers gamma_s, never below 1).
 const LOWEST_SONIC_PRESSURE_RATIO: f64 = 0.3;
+
+/// Isentropes kept per thread by [`ShiftingIsentrope::new`].
+const RECENT_ISENTROPES: usize = 4;
+
+/// The last isentropes built on this thread, keyed by the bits of their station's total
+/// state (Tt, pt, f, h_t): a sub-step expands the same station more than once (the ramjet
+/// sizes its nozzle and the shared nozzle expands the same exhaust), and an isentrope is a
+/// pure function of that state, so a hit returns exactly what a new solve would.
+struct RecentIsentropes {
+    entries: [Option<([u64; 4], ShiftingIsentrope)>; RECENT_ISENTROPES],
+    next: usize,
+}
+
+impl RecentIsentropes {
+    fn find(&self, key: &[u64; 4]) -> Option<ShiftingIsentrope> {
+        self.entries
+            .iter()
+            .flatten()
+            .find(|(k, _)| k == key)
+            .map(|(_, isentrope)| *isentrope)
+    }
+
+    fn insert(&mut self, key: [u64; 4], isentrope: ShiftingIsentrope) {
+        self.entries[self.next] = Some((key, isentrope));
+        self.next = (self.next + 1) % RECENT_ISENTROPES;
+    }
+}
+
+thread_local! {
+    static RECENT: RefCell<RecentIsentropes> = const {
+        RefCell::new(RecentIsentropes {
+            entries: [None; RECENT_ISENTROPES],
+            next: 0,
+        })
+    };
+}
 
 /// The isentrope of one stream with shifting equilibrium.
 #[derive(Debug, Clone, Copy)]
@@ -65,6 +107,22 @@ impl ShiftingIsentrope {
     /// The isentrope of `station` (total state and fuel-air ratio), with the shared Jet-A
     /// table.
     pub fn new(station: &FlowStation) -> GasResult<ShiftingIsentrope> {
+        let key = [
+            station.total_temperature(),
+            station.total_pressure(),
+            station.fuel_air_ratio(),
+            station.total_enthalpy(),
+        ]
+        .map(f64::to_bits);
+        if let Some(isentrope) = RECENT.with(|recent| recent.borrow().find(&key)) {
+            return Ok(isentrope);
+        }
+        let isentrope = ShiftingIsentrope::solve(station)?;
+        RECENT.with(|recent| recent.borrow_mut().insert(key, isentrope));
+        Ok(isentrope)
+    }
+
+    fn solve(station: &FlowStation) -> GasResult<ShiftingIsentrope> {
         let table = shared_table()?;
         let total = table.state_tp(
             station.total_temperature(),
@@ -115,7 +173,7 @@ impl ShiftingIsentrope {
 
     /// Lowest static pressure the table reaches, Pa.
     fn lowest_pressure(&self) -> f64 {
-        10f64.powf(self.table.grid().log10_pressure[0])
+        self.table.pressure_range().0
     }
 
     /// Static state at `exp(log_pressure)`, held inside the table's range against the

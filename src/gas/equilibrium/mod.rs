@@ -24,11 +24,14 @@
 //!
 //! [`table`] tabulates the equilibrium properties over temperature, pressure and
 //! fuel-air ratio for the hot path, with a tested error bound; [`sensible`] puts them on
-//! the frozen model's sensible-enthalpy scale for the flow stations.
+//! the frozen model's sensible-enthalpy scale for the flow stations; [`isentrope`] and
+//! [`rayleigh`] are the nozzle expansion and the constant-area heat addition of the
+//! reacting gas.
 
 pub mod data;
 mod gibbs;
 pub mod isentrope;
+pub mod rayleigh;
 pub mod reactants;
 pub(crate) mod sensible;
 pub mod species;
@@ -37,6 +40,7 @@ pub mod table;
 
 pub use gibbs::{equilibrate_hp, equilibrate_sp, equilibrate_tp};
 pub use isentrope::ShiftingIsentrope;
+pub use rayleigh::{reacting_rayleigh_heat_addition, ReactingRayleighExit};
 pub use reactants::{EquilibriumFuel, Reactants, MAX_FUEL_AIR_RATIO};
 pub use state::EquilibriumState;
 pub(crate) use table::shared_table;

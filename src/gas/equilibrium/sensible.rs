@@ -27,7 +27,9 @@
 
 use super::table::{shared_table, EquilibriumTable};
 use super::STANDARD_PRESSURE;
-use crate::gas::error::GasResult;
+use crate::gas::error::{GasError, GasResult};
+use crate::gas::solve::illinois;
+use crate::gas::species::UNIVERSAL_GAS_CONSTANT;
 use crate::gas::REFERENCE_TEMPERATURE;
 
 /// Absolute enthalpy of the complete-combustion products of `fuel_air_ratio` at the
@@ -84,4 +86,60 @@ pub(crate) fn isentropic_sensible_enthalpy(
     let start = table.state_tp(temperature, pressure, fuel_air_ratio)?;
     let end = table.state_sp(start.entropy, to_pressure, fuel_air_ratio)?;
     Ok(end.enthalpy - reference_enthalpy(table, fuel_air_ratio)?)
+}
+
+/// Most steps of the bracket search of [`stagnation_pressure`].
+const MAX_STAGNATION_STEPS: usize = 60;
+/// Width in ln pt that ends [`stagnation_pressure`].
+const STAGNATION_TOLERANCE: f64 = 1e-12;
+
+/// Total pressure (Pa) of the equilibrium mixture at static temperature `temperature`
+/// (K) and pressure `pressure` (Pa) brought to rest isentropically, with shifting
+/// equilibrium, to the sensible total enthalpy `total_enthalpy` (J/kg): the root in ln pt
+/// of `h_eq(s, pt) = h_t` at the static state's entropy s, bracketed from the Newton
+/// estimate `ln pt = ln p + (h_t - h)/(p/rho)` (Gibbs: `(dh/d ln p)_s = p/rho`), then
+/// Illinois (the interpolant's slope in ln p jumps at the table's pressure nodes).
+pub(crate) fn stagnation_pressure(
+    temperature: f64,
+    pressure: f64,
+    fuel_air_ratio: f64,
+    total_enthalpy: f64,
+) -> GasResult<f64> {
+    let table = shared_table()?;
+    let target = total_enthalpy + reference_enthalpy(table, fuel_air_ratio)?;
+    let start = table.state_tp(temperature, pressure, fuel_air_ratio)?;
+    let deficit = |log_p: f64| -> GasResult<f64> {
+        Ok(table
+            .state_sp(start.entropy, log_p.exp(), fuel_air_ratio)?
+            .enthalpy
+            - target)
+    };
+    let (low, f_low) = (pressure.ln(), start.enthalpy - target);
+    if f_low >= 0.0 {
+        return Ok(pressure);
+    }
+    let newton_step =
+        -f_low * start.molar_mass * 1e-3 / (UNIVERSAL_GAS_CONSTANT * start.temperature);
+    let (mut a, mut f_a) = (low, f_low);
+    for k in 1..=MAX_STAGNATION_STEPS {
+        let b = low + newton_step * (1.0 + 0.25 * (k - 1) as f64);
+        let f_b = deficit(b)?;
+        if f_b >= 0.0 {
+            return Ok(illinois(
+                "equilibrium stagnation pressure",
+                deficit,
+                a,
+                f_a,
+                b,
+                f_b,
+                STAGNATION_TOLERANCE,
+            )?
+            .exp());
+        }
+        (a, f_a) = (b, f_b);
+    }
+    Err(GasError::NoConvergence {
+        quantity: "equilibrium stagnation pressure (bracket)",
+        residual: f_a,
+    })
 }

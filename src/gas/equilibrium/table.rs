@@ -6,8 +6,9 @@
 //! Between nodes h and s are cubic Hermite polynomials in T with the exact slopes
 //! dh/dT = cp_eq and ds/dT = cp_eq/T at both ends (so cp is the derivative of the
 //! interpolated h, and the HP and SP inverses are consistent with it); all quantities
-//! are linear in ln p and in f. The inverses T(h) and T(s) are Newton iterations on the
-//! interpolant inside the T range with a bisection fallback.
+//! are linear in ln p and in f. The inverses T(h) and T(s) find the temperature cell by
+//! bisection on the interpolant's node values (which are the weighted node values), then
+//! iterate Newton on the cubic inside that cell with a bisection fallback.
 //!
 //! Default grid ([`TableGrid::default_for`]): T 200-4000 K every 50 K, p 1 kPa-10 MPa
 //! at 8 per decade, f from 0 to stoichiometric on 33 nodes crowded at both ends (77 x 33
@@ -90,6 +91,34 @@ type Node = [f64; 5];
 pub struct EquilibriumTable {
     grid: TableGrid,
     nodes: Vec<Node>,
+    /// Pressure range of the grid, Pa.
+    pressure_range: (f64, f64),
+    /// Node spacing of the temperature and log10 pressure axes.
+    temperature_spacing: Spacing,
+    pressure_spacing: Spacing,
+}
+
+/// How the cell of a value is found on one axis: by its index for evenly spaced nodes
+/// (the default grid's T and log10 p), else by binary search.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Spacing {
+    first: f64,
+    inverse_step: f64,
+    even: bool,
+}
+
+impl Spacing {
+    fn of(nodes: &[f64]) -> Spacing {
+        let step = nodes[1] - nodes[0];
+        let even = nodes
+            .windows(2)
+            .all(|pair| ((pair[1] - pair[0]) - step).abs() <= 1e-12 * step.abs());
+        Spacing {
+            first: nodes[0],
+            inverse_step: 1.0 / step,
+            even,
+        }
+    }
 }
 
 /// Index of the cell holding `x` (within the axis) and the fraction across it.
@@ -98,6 +127,21 @@ fn cell(x: f64, nodes: &[f64]) -> (usize, f64) {
         .partition_point(|&node| node <= x)
         .clamp(1, nodes.len() - 1)
         - 1;
+    fraction_in(x, nodes, index)
+}
+
+/// [`cell`] on an axis of known spacing.
+fn cell_on(x: f64, nodes: &[f64], spacing: Spacing) -> (usize, f64) {
+    if !spacing.even {
+        return cell(x, nodes);
+    }
+    let position = ((x - spacing.first) * spacing.inverse_step).floor();
+    // The cast saturates (NaN to 0); the clamp keeps the last cell for the last node.
+    let index = (position.max(0.0) as usize).min(nodes.len() - 2);
+    fraction_in(x, nodes, index)
+}
+
+fn fraction_in(x: f64, nodes: &[f64], index: usize) -> (usize, f64) {
     let (a, b) = (nodes[index], nodes[index + 1]);
     (index, ((x - a) / (b - a)).clamp(0.0, 1.0))
 }
@@ -148,7 +192,14 @@ impl EquilibriumTable {
                 }
             }
         }
-        Ok(Self { grid, nodes })
+        let (p_min, p_max) = axis_range(&grid.log10_pressure);
+        Ok(Self {
+            pressure_range: (10f64.powf(p_min), 10f64.powf(p_max)),
+            temperature_spacing: Spacing::of(&grid.temperature),
+            pressure_spacing: Spacing::of(&grid.log10_pressure),
+            grid,
+            nodes,
+        })
     }
 
     /// The table of Jet-A ([`EquilibriumFuel::JET_A`]) on the default grid, built on
@@ -167,6 +218,11 @@ impl EquilibriumTable {
         &self.grid
     }
 
+    /// Lowest and highest pressure of the grid, Pa.
+    pub fn pressure_range(&self) -> (f64, f64) {
+        self.pressure_range
+    }
+
     /// Memory of the node values, bytes.
     pub fn size_bytes(&self) -> usize {
         self.nodes.len() * std::mem::size_of::<Node>()
@@ -183,13 +239,8 @@ impl EquilibriumTable {
         pressure: f64,
         fuel_air_ratio: f64,
     ) -> Result<[(usize, usize, f64); 4], RangeError> {
-        let (p_min, p_max) = axis_range(&self.grid.log10_pressure);
-        RangeError::check(
-            "pressure, Pa",
-            pressure,
-            10f64.powf(p_min),
-            10f64.powf(p_max),
-        )?;
+        let (p_min, p_max) = self.pressure_range;
+        RangeError::check("pressure, Pa", pressure, p_min, p_max)?;
         let (f_min, f_max) = axis_range(&self.grid.fuel_air_ratio);
         // phi f_st computed at phi = 1 may land an ulp above the last node.
         RangeError::check(
@@ -198,7 +249,11 @@ impl EquilibriumTable {
             f_min,
             f_max * (1.0 + FUEL_AIR_RATIO_ROUND_OFF),
         )?;
-        let (j, wp) = cell(pressure.log10(), &self.grid.log10_pressure);
+        let (j, wp) = cell_on(
+            pressure.log10(),
+            &self.grid.log10_pressure,
+            self.pressure_spacing,
+        );
         let (k, wf) = cell(fuel_air_ratio, &self.grid.fuel_air_ratio);
         Ok([
             (j, k, (1.0 - wp) * (1.0 - wf)),
@@ -210,7 +265,7 @@ impl EquilibriumTable {
 
     /// Interpolated state at temperature `t` in the (p, f) cell `corners`.
     fn at(&self, t: f64, corners: &[(usize, usize, f64); 4]) -> TabulatedState {
-        let (i, u) = cell(t, &self.grid.temperature);
+        let (i, u) = cell_on(t, &self.grid.temperature, self.temperature_spacing);
         let (t0, t1) = (self.grid.temperature[i], self.grid.temperature[i + 1]);
         let step = t1 - t0;
         // Cubic Hermite basis on [t0, t1] and its derivative.
@@ -273,13 +328,9 @@ impl EquilibriumTable {
         fuel_air_ratio: f64,
     ) -> Result<TabulatedState, RangeError> {
         let corners = self.pressure_and_fuel(pressure, fuel_air_ratio)?;
-        self.invert(
-            enthalpy,
-            "enthalpy, J/kg",
-            &corners,
-            |s| s.enthalpy,
-            |s| s.cp_equilibrium,
-        )
+        self.invert(enthalpy, "enthalpy, J/kg", &corners, 0, |s| {
+            s.cp_equilibrium
+        })
     }
 
     /// State of entropy `entropy` (J/(kg K)) at `pressure` and `fuel_air_ratio`.
@@ -290,30 +341,62 @@ impl EquilibriumTable {
         fuel_air_ratio: f64,
     ) -> Result<TabulatedState, RangeError> {
         let corners = self.pressure_and_fuel(pressure, fuel_air_ratio)?;
-        self.invert(
-            entropy,
-            "entropy, J/(kg K)",
-            &corners,
-            |s| s.entropy,
-            |s| s.cp_equilibrium / s.temperature,
-        )
+        self.invert(entropy, "entropy, J/(kg K)", &corners, 1, |s| {
+            s.cp_equilibrium / s.temperature
+        })
     }
 
-    /// Newton iteration on T for `value(T) = target`, safeguarded by bisection.
+    /// Value of node component `component` (0 h, 1 s) at temperature node `i`, weighted
+    /// over the (p, f) cell `corners`: the interpolant's value there.
+    fn node_value(&self, i: usize, corners: &[(usize, usize, f64); 4], component: usize) -> f64 {
+        corners
+            .iter()
+            .map(|&(j, k, w)| w * self.node(i, j, k)[component])
+            .sum()
+    }
+
+    /// T where node component `component` (0 h, 1 s, both rising with T) of the
+    /// interpolant equals `target`: the temperature cell by bisection on the node values,
+    /// then Newton iteration inside it on the cubic, safeguarded by bisection.
     fn invert(
         &self,
         target: f64,
         quantity: &'static str,
         corners: &[(usize, usize, f64); 4],
-        value: fn(&TabulatedState) -> f64,
+        component: usize,
         slope: fn(&TabulatedState) -> f64,
     ) -> Result<TabulatedState, RangeError> {
-        let (mut low, mut high) = axis_range(&self.grid.temperature);
-        let (at_low, at_high) = (self.at(low, corners), self.at(high, corners));
-        RangeError::check(quantity, target, value(&at_low), value(&at_high))?;
-        let mut t =
-            low + (high - low) * (target - value(&at_low)) / (value(&at_high) - value(&at_low));
+        let nodes = &self.grid.temperature;
+        let last = nodes.len() - 1;
+        let (v_low, v_high) = (
+            self.node_value(0, corners, component),
+            self.node_value(last, corners, component),
+        );
+        RangeError::check(quantity, target, v_low, v_high)?;
+        // Largest node i with value(i) <= target, below the last.
+        let (mut i, mut above) = (0, last);
+        while above - i > 1 {
+            let middle = (i + above) / 2;
+            if self.node_value(middle, corners, component) <= target {
+                i = middle;
+            } else {
+                above = middle;
+            }
+        }
+        let (mut low, mut high) = (nodes[i], nodes[i + 1]);
+        let (a, b) = (
+            self.node_value(i, corners, component),
+            self.node_value(i + 1, corners, component),
+        );
+        let mut t = low + (high - low) * (target - a) / (b - a);
         let mut state = self.at(t, corners);
+        let value = |s: &TabulatedState| {
+            if component == 0 {
+                s.enthalpy
+            } else {
+                s.entropy
+            }
+        };
         for _ in 0..60 {
             let residual = value(&state) - target;
             if residual > 0.0 {
