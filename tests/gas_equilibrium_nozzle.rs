@@ -236,3 +236,35 @@ fn combined_engine_with_equilibrium_trims_on_the_ground_and_in_flight() {
         assert!(engine.outputs().installed_thrust.is_finite());
     }
 }
+
+#[test]
+fn a_kept_isentrope_is_the_one_a_new_solve_gives() {
+    // ShiftingIsentrope::new keeps the last few isentropes of a thread: building one again
+    // returns the same states; a station one ulp away is solved anew and agrees to the
+    // root tolerance; more stations than it keeps still give the same answers.
+    let stations: Vec<FlowStation> = (0..6)
+        .map(|i| station(1500.0 + 150.0 * f64::from(i), 3e5, 0.04))
+        .collect();
+    let first: Vec<_> = stations
+        .iter()
+        .map(|s| ShiftingIsentrope::new(s).unwrap().sonic_state().unwrap())
+        .collect();
+    for (s, sonic) in stations.iter().zip(&first).rev() {
+        let again = ShiftingIsentrope::new(s).unwrap();
+        assert_eq!(again.sonic_state().unwrap(), *sonic);
+        let exit = again
+            .static_from_pressure(0.2 * s.total_pressure())
+            .unwrap();
+        let fresh = ShiftingIsentrope::new(&station(
+            f64::from_bits(s.total_temperature().to_bits() + 1),
+            s.total_pressure(),
+            0.04,
+        ))
+        .unwrap();
+        assert!((fresh.sonic_state().unwrap().pressure / sonic.pressure - 1.0).abs() < 1e-9);
+        let fresh_exit = fresh
+            .static_from_pressure(0.2 * s.total_pressure())
+            .unwrap();
+        assert!((fresh_exit.velocity / exit.velocity - 1.0).abs() < 1e-9);
+    }
+}

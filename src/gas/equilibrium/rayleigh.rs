@@ -91,8 +91,9 @@ impl ReactingLine {
         let pressure = self.impulse - self.mass_flux * u;
         RangeError::check_positive("Rayleigh line static pressure, Pa", pressure)?;
         let density = self.mass_flux / u;
+        let cell = self.table.at_pressure(pressure, self.fuel_air_ratio)?;
         let ideal_gas_temperature = |t: f64| -> GasResult<(f64, TabulatedState)> {
-            let state = self.table.state_tp(t, pressure, self.fuel_air_ratio)?;
+            let state = cell.state(t)?;
             Ok((
                 pressure * state.molar_mass * 1e-3 / (UNIVERSAL_GAS_CONSTANT * density),
                 state,

@@ -314,10 +314,21 @@ impl EquilibriumTable {
         pressure: f64,
         fuel_air_ratio: f64,
     ) -> Result<TabulatedState, RangeError> {
-        let corners = self.pressure_and_fuel(pressure, fuel_air_ratio)?;
-        let (t_min, t_max) = axis_range(&self.grid.temperature);
-        RangeError::check("temperature, K", temperature, t_min, t_max)?;
-        Ok(self.at(temperature, &corners))
+        self.at_pressure(pressure, fuel_air_ratio)?
+            .state(temperature)
+    }
+
+    /// The (p, f) cell of `pressure` (Pa) and `fuel_air_ratio`, for states at several
+    /// temperatures (the cell is found once).
+    pub(crate) fn at_pressure(
+        &self,
+        pressure: f64,
+        fuel_air_ratio: f64,
+    ) -> Result<PressureCell<'_>, RangeError> {
+        Ok(PressureCell {
+            table: self,
+            corners: self.pressure_and_fuel(pressure, fuel_air_ratio)?,
+        })
     }
 
     /// State of absolute enthalpy `enthalpy` (J/kg) at `pressure` and `fuel_air_ratio`.
@@ -418,6 +429,21 @@ impl EquilibriumTable {
             }
         }
         Ok(state)
+    }
+}
+
+/// One (p, f) cell of a table: states at one pressure and fuel-air ratio.
+pub(crate) struct PressureCell<'a> {
+    table: &'a EquilibriumTable,
+    corners: [(usize, usize, f64); 4],
+}
+
+impl PressureCell<'_> {
+    /// State at temperature `temperature` (K).
+    pub(crate) fn state(&self, temperature: f64) -> Result<TabulatedState, RangeError> {
+        let (t_min, t_max) = axis_range(&self.table.grid.temperature);
+        RangeError::check("temperature, K", temperature, t_min, t_max)?;
+        Ok(self.table.at(temperature, &self.corners))
     }
 }
 
