@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TbccEngine" guid="{3fed603d-bc22-43dc-380a-45c830b9a689}" description="Turbine-based combined-cycle engine (parallel turbofan and ramjet sharing a mixed-compression inlet and a nozzle): installed performance for vehicle trajectory simulation" version="0.1.0" generationTool="tbcc FMI export layer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TbccEngine" guid="{887188eb-f237-0734-aaad-6040582a37bf}" description="Turbine-based combined-cycle engine (parallel turbofan and ramjet sharing a mixed-compression inlet and a nozzle): installed performance for vehicle trajectory simulation" version="0.1.0" generationTool="tbcc FMI export layer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TbccEngine" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -109,7 +109,7 @@
     <ScalarVariable name="freestream.Pt" valueReference="9" description="Free-stream total pressure, thermally perfect air (station 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="kPa"/>
     </ScalarVariable>
-    <ScalarVariable name="control.throttle" valueReference="10" description="Power demand: turbofan idle (0) to maximum dry (1); ramjet lean to rich limit in ramjet mode; through a transition the installed thrust at its start is held instead (the turbofan throttled below this setting while the ramjet is at its lean limit)" causality="input" variability="continuous">
+    <ScalarVariable name="control.throttle" valueReference="10" description="Installed-thrust demand, one meaning in every mode: up to 0.9 the same thrust of both engines, F_min + (throttle/0.9) (F_common - F_min), F_min the least an engine that can run at the flight condition gives (turbofan idle with the reheat of control.afterburner, ramjet lean limit), F_common the most both give (the smaller of the turbofan at full lever and the ramjet at its rich limit); from 0.9 to 1 each engine goes on to its own maximum (1: turbofan full lever, ramjet rich limit); each engine set feed-forward from its tabulated steady thrust, at the end of its range where it cannot give the demand; through a transition the installed thrust at its start is held instead (docs/tbcc.md, Throttle)" causality="input" variability="continuous">
       <Real unit="1" min="0.0" max="1.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="control.afterburner" valueReference="11" description="Afterburner demand: off (0), lowest (just above 0) to highest reheat temperature (1)" causality="input" variability="continuous">

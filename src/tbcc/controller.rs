@@ -9,16 +9,20 @@
 //!   loop's time constant is about 1/k_i, and the error that follows the turbofan's
 //!   thrust ramp of F_ref/T_valve is about 1/(k_i T_valve) of F_ref
 //!   (k_i = [`THRUST_HOLD_GAIN`], T_valve the valve's full-stroke time).
-//! * Outside transitions the lit ramjet follows the throttle schedule
-//!   `phi = phi_lean + throttle (phi_rich - phi_lean)`, approached at the fuel valve's
-//!   rate limit [`FUEL_RATE_LIMIT`], so that the end of a transition has no step.
+//! * Outside transitions the lit ramjet follows its fuel schedule
+//!   `phi = phi_lean + s (phi_rich - phi_lean)`, approached at the fuel valve's rate limit
+//!   [`FUEL_RATE_LIMIT`], so that the end of a transition has no step. The schedule position
+//!   `s` is the one that gives the throttle's thrust demand ([`super::thrust_demand`]: the
+//!   same installed thrust the turbofan is set to give at that throttle and flight
+//!   condition), so that the hold's reference and the schedule ask for about the same
+//!   thrust when a transition ends.
 //! * The turbofan's lever takes the part of the hold the ramjet cannot: with the ramjet at
 //!   its lean limit and the thrust above F_ref (the turbofan's share of the air giving more
-//!   thrust than the leanest ramjet would of it), the lever is drawn below the pilot's
-//!   throttle by the same integral law, `d(lever)/dt = k_l (F_ref - F_ins) / |F_ref|`
+//!   thrust than the leanest ramjet would of it), the lever is drawn below the lever of the
+//!   throttle's demand by the same integral law, `d(lever)/dt = k_l (F_ref - F_ins) / |F_ref|`
 //!   (k_l = [`LEVER_HOLD_GAIN`], slower than the ramjet's loop: the spools take about a second
 //!   to follow), and rises back with the error while below it; after the transition it
-//!   returns to the throttle at [`LEVER_RETURN_RATE`], never above it.
+//!   returns to the demand's lever at [`LEVER_RETURN_RATE`], never above it.
 //! * An unlit ramjet waits at the light-off equivalence ratio [`LIGHT_OFF_EQUIVALENCE`].
 //! * The controller tells the mode logic when the air valve must wait
 //!   ([`FuelController::valve_wait`]): thrust short of the reference by more than
@@ -27,6 +31,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::engine::EngineSettings;
 use super::mode::{ModeEvent, ModeEvents, ModeLogic};
 use super::plant::Plant;
 
@@ -93,10 +98,11 @@ impl FuelController {
         self.valve_wait
     }
 
-    /// The turbofan's throttle for the pilot's `throttle`: the lever, never above it.
-    pub fn turbofan_throttle(&self, throttle: f64) -> f64 {
+    /// The turbofan's lever for the lever of the throttle's demand, `demanded`: the hold's
+    /// lever, never above it.
+    pub fn turbofan_throttle(&self, demanded: f64) -> f64 {
         self.turbofan_lever
-            .map_or(throttle, |lever| lever.min(throttle))
+            .map_or(demanded, |lever| lever.min(demanded))
     }
 
     /// The thrust the running transition holds, N.
@@ -109,14 +115,16 @@ impl FuelController {
     /// equivalence ratio thermal choking or the gas tables cut the command to): the command
     /// is capped there first, so that the integral does not wind up against it.
     /// `ramjet_jet_faster`: the ramjet's fully expanded jet is faster than the turbofan's (it
-    /// makes more thrust of each kilogram of air).
+    /// makes more thrust of each kilogram of air). `setting`: the ramjet's fuel-schedule
+    /// position and the turbofan's lever of the throttle's demand
+    /// ([`super::engine::EngineSettings`]).
     #[allow(clippy::too_many_arguments)]
     pub fn update(
         &mut self,
         dt: f64,
         logic: &ModeLogic,
         events: &ModeEvents,
-        throttle: f64,
+        setting: EngineSettings,
         installed_thrust: f64,
         fuel_limit: Option<f64>,
         ramjet_jet_faster: bool,
@@ -146,7 +154,7 @@ impl FuelController {
                 phi
             }
             (true, None) => {
-                let target = lean + throttle * (rich - lean);
+                let target = lean + setting.ramjet * (rich - lean);
                 let stroke = FUEL_RATE_LIMIT * dt;
                 self.equivalence_ratio + (target - self.equivalence_ratio).clamp(-stroke, stroke)
             }
@@ -154,6 +162,7 @@ impl FuelController {
         .clamp(lean, rich);
         self.turbofan_lever = match self.reference_thrust {
             Some(reference) => {
+                let throttle = setting.turbofan;
                 let lever = self.turbofan_throttle(throttle);
                 let error = (reference - installed_thrust) / reference.abs().max(1.0);
                 let lean_limited =
@@ -167,7 +176,7 @@ impl FuelController {
             None => self
                 .turbofan_lever
                 .map(|lever| lever + LEVER_RETURN_RATE * dt)
-                .filter(|&lever| lever < throttle),
+                .filter(|&lever| lever < setting.turbofan),
         };
     }
 }

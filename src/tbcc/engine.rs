@@ -14,8 +14,9 @@
 //!    share x of the critical supply S whole. The inlet dumps an excess through its
 //!    bypass doors (beyond their capacity it runs subcritical) and runs supercritical
 //!    when more is asked than it supplies.
-//! 3. Turbofan ([`crate::turbofan`]): behind the inlet's recovery Pt2/Pt0, at its throttle
-//!    and reheat setting through transitions too (the valve takes its share of the thrust
+//! 3. Turbofan ([`crate::turbofan`]): behind the inlet's recovery Pt2/Pt0, at the lever of
+//!    the throttle's thrust demand ([`super::thrust_demand`], read once per sub-step with the
+//!    ramjet's fuel-schedule position) and its reheat setting, through transitions too (the valve takes its share of the thrust
 //!    away, step 4), spool speeds integrated by the rotor dynamics
 //!    ([`crate::turbofan::transient`], explicit Euler: the flow balanced at a sub-step's
 //!    starting speeds gives its outputs and the accelerations); when that cannot be solved, the
@@ -170,6 +171,25 @@ pub struct EngineInputs {
     pub throttle: f64,
     pub afterburner: f64,
     pub command: ModeCommand,
+}
+
+/// What each engine is set to: the turbofan's power lever (idle 0 to maximum dry 1) and the
+/// ramjet's fuel-schedule position (equivalence ratio `phi_lean + s (phi_rich - phi_lean)`),
+/// read from the throttle's thrust demand ([`super::thrust_demand`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EngineSettings {
+    pub turbofan: f64,
+    pub ramjet: f64,
+}
+
+impl EngineSettings {
+    /// Both engines at `setting`.
+    pub fn uniform(setting: f64) -> EngineSettings {
+        EngineSettings {
+            turbofan: setting,
+            ramjet: setting,
+        }
+    }
 }
 
 /// Everything the engine reports after a sub-step (one engine).
@@ -336,6 +356,22 @@ pub struct EngineState {
     outputs: EngineOutputs,
     #[serde(skip)]
     inlet_memo: InletMemo,
+}
+
+/// The engines' settings for the throttle of `inputs` ([`super::thrust_demand`]).
+fn settings_of(
+    plant: &Plant,
+    inputs: &EngineInputs,
+    flight: &FlightState,
+    schedule: &ModeSchedule,
+) -> EngineSettings {
+    plant.thrust_demand.settings(
+        plant,
+        flight,
+        inputs.throttle,
+        inputs.afterburner,
+        schedule.ramjet_ignition_mach,
+    )
 }
 
 /// The turbofan's flight condition: the free stream's Mach number, altitude and day.
@@ -631,14 +667,24 @@ impl EngineState {
         schedule: &ModeSchedule,
     ) -> Result<StepNotes, TbccError> {
         let flight = FlightState::new(inputs.mach, inputs.altitude, inputs.delta_isa)?;
+        let settings = settings_of(plant, inputs, &flight, schedule);
+        self.trim_at(plant, inputs, &flight, settings, schedule)
+    }
+
+    /// [`EngineState::trim`] with the engines at `settings` instead of the throttle's
+    /// demand (the thrust tables are trimmed so).
+    pub(super) fn trim_at(
+        &mut self,
+        plant: &Plant,
+        inputs: &EngineInputs,
+        flight: &FlightState,
+        settings: EngineSettings,
+        schedule: &ModeSchedule,
+    ) -> Result<StepNotes, TbccError> {
+        let flight = *flight;
         self.logic = trim::settled_sequence(inputs.command, &flight, schedule)?;
         self.fuel = FuelController::new(plant);
-        trim::advance_fuel_schedule(
-            &mut self.fuel,
-            &self.logic,
-            inputs.throttle,
-            trim::SETTLING_TIME,
-        );
+        trim::advance_fuel_schedule(&mut self.fuel, &self.logic, settings, trim::SETTLING_TIME);
         if !self.logic.turbofan_running() {
             self.turbofan.run_down(plant, trim::SETTLING_TIME);
         }
@@ -652,7 +698,7 @@ impl EngineState {
         let mut converged = !self.logic.turbofan_running();
         for _ in 0..TRIM_PASSES {
             self.turbofan.retrim();
-            self.advance_in(plant, inputs, &flight, schedule, 0.0)?;
+            self.advance_at(plant, inputs, &flight, settings, schedule, 0.0)?;
             let last = std::mem::replace(&mut demand, self.turbofan.corrected_demand());
             if converged {
                 break;
@@ -666,12 +712,12 @@ impl EngineState {
         if self.logic.ramjet_lit() {
             let mut stroke = trim::CHOKING_APPROACH_TIME;
             for _ in 0..trim::CHOKING_APPROACH_STEPS {
-                trim::advance_fuel_schedule(&mut self.fuel, &self.logic, inputs.throttle, stroke);
-                self.advance_in(plant, inputs, &flight, schedule, 0.0)?;
+                trim::advance_fuel_schedule(&mut self.fuel, &self.logic, settings, stroke);
+                self.advance_at(plant, inputs, &flight, settings, schedule, 0.0)?;
                 stroke *= 0.5;
             }
         }
-        let mut notes = self.advance_in(plant, inputs, &flight, schedule, 0.0)?;
+        let mut notes = self.advance_at(plant, inputs, &flight, settings, schedule, 0.0)?;
         let failed = notes.warning.clone().unwrap_or_else(|| {
             format!("its corrected demand on the inlet did not settle in {TRIM_PASSES} trims")
         });
@@ -731,12 +777,26 @@ impl EngineState {
         schedule: &ModeSchedule,
         dt: f64,
     ) -> Result<StepNotes, TbccError> {
+        let settings = settings_of(plant, inputs, flight, schedule);
+        self.advance_at(plant, inputs, flight, settings, schedule, dt)
+    }
+
+    /// [`EngineState::advance_in`] with the engines at `settings`.
+    fn advance_at(
+        &mut self,
+        plant: &Plant,
+        inputs: &EngineInputs,
+        flight: &FlightState,
+        settings: EngineSettings,
+        schedule: &ModeSchedule,
+        dt: f64,
+    ) -> Result<StepNotes, TbccError> {
         let mut notes = StepNotes::default();
         let previous_mode = self.logic.mode();
         let valve = self.mode_step(inputs, flight, schedule, dt, &mut notes);
         let inlet = self.inlet_step(plant, flight, valve)?;
         let lever = EngineInputs {
-            throttle: self.fuel.turbofan_throttle(inputs.throttle),
+            throttle: self.fuel.turbofan_throttle(settings.turbofan),
             ..*inputs
         };
         let turbofan = self.turbofan_step(plant, &lever, flight, &inlet, valve, dt, &mut notes);
@@ -779,7 +839,7 @@ impl EngineState {
             dt,
             &self.logic,
             &notes.events,
-            inputs.throttle,
+            settings,
             performance.installed_thrust,
             ramjet.fuel_limit,
             ramjet_jet_faster(flight, turbofan.as_ref(), ramjet.solution.as_ref()),

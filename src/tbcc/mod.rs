@@ -4,6 +4,8 @@
 //! * [`mode`]: the mode-transition sequence (turbofan, transition, ramjet and back).
 //! * [`plant`]: the sized hardware of one engine (turbofan, inlet, ramjet, nozzle).
 //! * [`controller`]: the ramjet fuel control that holds thrust through a transition.
+//! * [`thrust_demand`]: the throttle's one meaning, a demand for a fraction of the installed
+//!   thrust available, and the engine settings that give it.
 //! * [`engine`]: the dynamic state and the flow balance of each sub-step.
 //! * [`trim`]: the settled mode sequence and fuel schedule the engine starts in.
 
@@ -12,9 +14,10 @@ pub mod engine;
 mod inlet_memo;
 pub mod mode;
 pub mod plant;
+pub mod thrust_demand;
 pub mod trim;
 
-pub use engine::{EngineInputs, EngineOutputs, EngineState, StepNotes};
+pub use engine::{EngineInputs, EngineOutputs, EngineSettings, EngineState, StepNotes};
 pub use plant::{Plant, PlantParameters};
 
 use crate::atmosphere::AtmosphereError;

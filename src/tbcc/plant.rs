@@ -21,6 +21,7 @@ use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex, OnceLock};
 
 use super::engine::turbofan_flight;
+use super::thrust_demand::ThrustDemand;
 use super::TbccError;
 use crate::flight::FlightState;
 use crate::gas::{Chemistry, GasModel};
@@ -98,6 +99,8 @@ pub struct Plant {
     pub design_solver: OffDesignSolver,
     /// Design spool speeds N1, N2, rpm (100 %).
     pub design_speeds: SpoolPair<f64>,
+    /// The throttle's thrust tables, trimmed lazily and shared with the plant.
+    pub thrust_demand: ThrustDemand,
 }
 
 impl Plant {
@@ -180,6 +183,7 @@ impl Plant {
             base_correlation: BasePressureCorrelation::default(),
             design_solver,
             design_speeds,
+            thrust_demand: ThrustDemand::default(),
         })
     }
 }

@@ -12,6 +12,7 @@
 //! engine at once ([`super::mode`]).
 
 use super::controller::FuelController;
+use super::engine::EngineSettings;
 use super::mode::{Mode, ModeCommand, ModeEvents, ModeInputs, ModeLogic, ModeSchedule};
 use crate::flight::FlightState;
 
@@ -82,13 +83,13 @@ pub fn settled_sequence(
     Ok(logic)
 }
 
-/// Moves `fuel` along its schedule for `logic` at `throttle` for `seconds` at constant
+/// Moves `fuel` along its schedule for `logic` at `settings` for `seconds` at constant
 /// inputs (no transition runs in a settled sequence, so the installed thrust is not read;
 /// thermal choking, which caps the schedule, is found by the engine's evaluation).
 pub fn advance_fuel_schedule(
     fuel: &mut FuelController,
     logic: &ModeLogic,
-    throttle: f64,
+    settings: EngineSettings,
     seconds: f64,
 ) {
     // No transition runs, so which jet is faster does not matter.
@@ -96,7 +97,7 @@ pub fn advance_fuel_schedule(
         seconds,
         logic,
         &ModeEvents::default(),
-        throttle,
+        settings,
         0.0,
         None,
         false,
