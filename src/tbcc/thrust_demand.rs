@@ -98,10 +98,14 @@ enum Engine {
 /// Steady installed thrust over delta, N, at the settings 0, 1/8, ..., 1 (non-decreasing).
 type Curve = [f64; SETTINGS];
 
+/// A node: an engine's curve at Mach node i and temperature node j, trimmed once (`None`:
+/// it cannot be trimmed there).
+type Node = Arc<OnceLock<Option<Curve>>>;
+
 /// The lazily trimmed thrust tables of one plant (module notes).
 #[derive(Default)]
 pub struct ThrustDemand {
-    nodes: Mutex<HashMap<(Engine, usize, usize), Arc<OnceLock<Option<Curve>>>>>,
+    nodes: Mutex<HashMap<(Engine, usize, usize), Node>>,
 }
 
 impl std::fmt::Debug for ThrustDemand {
