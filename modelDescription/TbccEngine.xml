@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TbccEngine" guid="{887188eb-f237-0734-aaad-6040582a37bf}" description="Turbine-based combined-cycle engine (parallel turbofan and ramjet sharing a mixed-compression inlet and a nozzle): installed performance for vehicle trajectory simulation" version="0.1.0" generationTool="tbcc FMI export layer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TbccEngine" guid="{e9e496fa-8b72-4fcc-cda6-7ba83757e86a}" description="Turbine-based combined-cycle engine (parallel turbofan and ramjet sharing a mixed-compression inlet and a nozzle): installed performance for vehicle trajectory simulation" version="0.1.0" generationTool="tbcc FMI export layer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TbccEngine" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -109,7 +109,7 @@
     <ScalarVariable name="freestream.Pt" valueReference="9" description="Free-stream total pressure, thermally perfect air (station 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="kPa"/>
     </ScalarVariable>
-    <ScalarVariable name="control.throttle" valueReference="10" description="Installed-thrust demand, one meaning in every mode: up to 0.9 the same thrust of both engines, F_min + (throttle/0.9) (F_common - F_min), F_min the least an engine that can run at the flight condition gives (turbofan idle with the reheat of control.afterburner, ramjet lean limit), F_common the most both give (the smaller of the turbofan at full lever and the ramjet at its rich limit); from 0.9 to 1 each engine goes on to its own maximum (1: turbofan full lever, ramjet rich limit); each engine set feed-forward from its tabulated steady thrust, at the end of its range where it cannot give the demand; through a transition the installed thrust at its start is held instead (docs/tbcc.md, Throttle)" causality="input" variability="continuous">
+    <ScalarVariable name="control.throttle" valueReference="10" description="Power demand, in the meaning of control.throttleMeaning; with its default 0: turbofan idle (0) to maximum dry (1); ramjet lean to rich limit in ramjet mode; through a transition the installed thrust at its start is held instead (the turbofan throttled below this setting while the ramjet is at its lean limit)" causality="input" variability="continuous">
       <Real unit="1" min="0.0" max="1.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="control.afterburner" valueReference="11" description="Afterburner demand: off (0), lowest (just above 0) to highest reheat temperature (1)" causality="input" variability="continuous">
@@ -256,6 +256,9 @@
     <ScalarVariable name="gas.chemistry" valueReference="58" description="Chemistry of the turbofan's burner and afterburner, the ramjet combustor and the nozzles: 0 frozen complete-combustion products (fast), 1 chemical equilibrium (NASA CEA method, tabulated; built on first use, about 1 s): equilibrium burner exits, nozzles expanding with shifting equilibrium (docs/gas.md 9.7)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
+    <ScalarVariable name="control.throttleMeaning" valueReference="59" description="Meaning of control.throttle: 0 per engine (default): the turbofan's power lever, idle to maximum dry, in turbofan mode and the ramjet's equivalence-ratio schedule, lean to rich limit, in ramjet mode; 1 thrust demand (experimental): F_min + throttle (F_max - F_min) of the installed thrust available at the flight condition in every mode, each engine set feed-forward from its tabulated steady thrust (trimmed on first use, about 0.25 s at a new flight condition); not the default: it steps the installed thrust by up to 1.2 % on part-throttle 0.1 Mach/s climbs, and 3 of the 17 transitions that hold it with the per-engine meaning lose it (after-drops of 11.6 and 12.9 % among them; docs/tbcc.md, Throttle)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -309,40 +312,40 @@
       <Unknown index="8" dependencies="1 2 3"/>
       <Unknown index="9" dependencies="1 2 3"/>
       <Unknown index="10" dependencies="1 2 3"/>
-      <Unknown index="25" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
-      <Unknown index="26" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
-      <Unknown index="27" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
-      <Unknown index="28" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
-      <Unknown index="29" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
-      <Unknown index="30" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
-      <Unknown index="31" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
-      <Unknown index="32" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
-      <Unknown index="33" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
-      <Unknown index="34" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
-      <Unknown index="35" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
-      <Unknown index="36" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
-      <Unknown index="37" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
-      <Unknown index="38" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
-      <Unknown index="39" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
-      <Unknown index="40" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
-      <Unknown index="41" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
-      <Unknown index="42" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
-      <Unknown index="43" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
-      <Unknown index="44" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
-      <Unknown index="45" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
-      <Unknown index="46" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
-      <Unknown index="47" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
-      <Unknown index="48" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
-      <Unknown index="49" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
-      <Unknown index="50" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
-      <Unknown index="51" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
-      <Unknown index="52" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
-      <Unknown index="53" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
-      <Unknown index="54" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
-      <Unknown index="55" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
-      <Unknown index="56" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
-      <Unknown index="57" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
-      <Unknown index="58" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59"/>
+      <Unknown index="25" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59 60"/>
+      <Unknown index="26" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59 60"/>
+      <Unknown index="27" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59 60"/>
+      <Unknown index="28" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59 60"/>
+      <Unknown index="29" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59 60"/>
+      <Unknown index="30" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59 60"/>
+      <Unknown index="31" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59 60"/>
+      <Unknown index="32" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59 60"/>
+      <Unknown index="33" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59 60"/>
+      <Unknown index="34" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59 60"/>
+      <Unknown index="35" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59 60"/>
+      <Unknown index="36" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59 60"/>
+      <Unknown index="37" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59 60"/>
+      <Unknown index="38" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59 60"/>
+      <Unknown index="39" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59 60"/>
+      <Unknown index="40" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59 60"/>
+      <Unknown index="41" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59 60"/>
+      <Unknown index="42" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59 60"/>
+      <Unknown index="43" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59 60"/>
+      <Unknown index="44" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59 60"/>
+      <Unknown index="45" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59 60"/>
+      <Unknown index="46" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59 60"/>
+      <Unknown index="47" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59 60"/>
+      <Unknown index="48" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59 60"/>
+      <Unknown index="49" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59 60"/>
+      <Unknown index="50" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59 60"/>
+      <Unknown index="51" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59 60"/>
+      <Unknown index="52" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59 60"/>
+      <Unknown index="53" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59 60"/>
+      <Unknown index="54" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59 60"/>
+      <Unknown index="55" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59 60"/>
+      <Unknown index="56" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59 60"/>
+      <Unknown index="57" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59 60"/>
+      <Unknown index="58" dependencies="1 2 3 11 12 13 14 15 16 17 18 19 20 21 22 23 24 59 60"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,7 @@
-//! One meaning of `control.throttle` in every mode (issue 14 item 4): the throttle demands
-//! a fraction of the installed thrust available at the flight condition
+//! One meaning of `control.throttle` in every mode (issue 14 item 4), selected by
+//! [`ThrottleMeaning::ThrustDemand`] (the FMU's `control.throttleMeaning` = 1; the default,
+//! [`ThrottleMeaning::PerEngine`], is each engine's own setting and builds no table): the
+//! throttle demands a fraction of the installed thrust available at the flight condition
 //! (src/tbcc/thrust_demand.rs), so that
 //! - installed thrust is monotone in throttle at a fixed flight condition in every mode
 //!   (turbofan dry and with reheat, ramjet), Mach 0.5-4.5 on the 30/50/70 kPa paths;
@@ -17,7 +19,10 @@ use std::time::Instant;
 use tbcc::flight::FlightState;
 use tbcc::installation::constant_dynamic_pressure_altitude;
 use tbcc::tbcc::mode::{Mode, ModeCommand, ModeEvent, ModeSchedule};
-use tbcc::tbcc::{EngineInputs, EngineState, Plant, PlantParameters};
+use tbcc::tbcc::{
+    engine_settings, EngineInputs, EngineSettings, EngineState, Plant, PlantParameters,
+    ThrottleMeaning,
+};
 
 /// Largest fall of installed thrust as the throttle rises, fraction of the span from
 /// throttle 0 to 1: the turbofan's own steady thrust falls by 2.9 N near full lever at Mach 3
@@ -33,8 +38,13 @@ const AFTER_TIME: f64 = 5.0;
 /// Sub-step and communication step of the transition flights, s (the FMU's default).
 const SUB_STEP: f64 = 0.02;
 
+/// The default engine with the throttle as a thrust demand.
 fn plant() -> Plant {
-    Plant::build(&PlantParameters::repository_default()).expect("plant")
+    Plant::build(&PlantParameters {
+        throttle_meaning: ThrottleMeaning::ThrustDemand,
+        ..PlantParameters::repository_default()
+    })
+    .expect("plant")
 }
 
 fn inputs(mach: f64, dynamic_pressure: f64, throttle: f64, afterburner: f64) -> EngineInputs {
@@ -445,4 +455,49 @@ fn thrust_table_cost() {
         started.elapsed().as_secs_f64(),
         plant.thrust_demand.node_count()
     );
+}
+
+/// The default meaning, [`ThrottleMeaning::PerEngine`], is main's: at throttle 0.7 the
+/// turbofan's lever and the ramjet's fuel-schedule position are 0.7, in turbofan mode at
+/// Mach 0.8 and in ramjet mode at Mach 3.0 (50 kPa), through a trim and a second of steps, and
+/// no thrust table is trimmed; the thrust demand sets the turbofan elsewhere.
+#[test]
+fn the_per_engine_meaning_sets_each_engine_to_the_throttle() {
+    let per_engine = Plant::build(&PlantParameters::repository_default()).expect("plant");
+    assert_eq!(per_engine.throttle_meaning, ThrottleMeaning::PerEngine);
+    let schedule = ModeSchedule::default();
+    for (mach, command) in [
+        (0.8, ModeCommand::TurbofanOnly),
+        (3.0, ModeCommand::RamjetOnly),
+    ] {
+        let inputs = EngineInputs {
+            command,
+            ..inputs(mach, 50e3, 0.7, 0.0)
+        };
+        let flight = FlightState::new(mach, inputs.altitude, 0.0).expect("flight");
+        assert_eq!(
+            engine_settings(&per_engine, &inputs, &flight, &schedule),
+            EngineSettings::uniform(0.7),
+            "Mach {mach}"
+        );
+        let mut engine = EngineState::new(&per_engine);
+        engine.trim(&per_engine, &inputs, &schedule).expect("trim");
+        for _ in 0..50 {
+            engine
+                .advance_in(&per_engine, &inputs, &flight, &schedule, SUB_STEP)
+                .expect("step");
+        }
+        assert!(engine.outputs().installed_thrust > 0.0, "Mach {mach}");
+    }
+    assert_eq!(per_engine.thrust_demand.node_count(), 0);
+
+    let demand = plant();
+    let inputs = EngineInputs {
+        command: ModeCommand::TurbofanOnly,
+        ..inputs(0.8, 50e3, 0.7, 0.0)
+    };
+    let flight = FlightState::new(0.8, inputs.altitude, 0.0).expect("flight");
+    let lever = engine_settings(&demand, &inputs, &flight, &schedule).turbofan;
+    println!("turbofan lever at throttle 0.7, Mach 0.8, 50 kPa: per engine 0.7, thrust demand {lever:.4}");
+    assert!((lever - 0.7).abs() > 1e-3, "{lever}");
 }

@@ -277,6 +277,7 @@ fn combined(args: &CombinedArgs) -> CliResult<()> {
         inlet_design_mach: args.inlet_design_mach,
         resources: defaults.resources,
         chemistry: defaults.chemistry,
+        throttle_meaning: defaults.throttle_meaning,
     })
     .map_err(|e| e.to_string())?;
     let mode = args.mode;

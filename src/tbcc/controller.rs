@@ -12,17 +12,17 @@
 //! * Outside transitions the lit ramjet follows its fuel schedule
 //!   `phi = phi_lean + s (phi_rich - phi_lean)`, approached at the fuel valve's rate limit
 //!   [`FUEL_RATE_LIMIT`], so that the end of a transition has no step. The schedule position
-//!   `s` is the one that gives the throttle's thrust demand ([`super::thrust_demand`]: the
-//!   same installed thrust the turbofan is set to give at that throttle and flight
-//!   condition), so that the hold's reference and the schedule ask for about the same
-//!   thrust when a transition ends.
+//!   `s` is the throttle itself ([`super::ThrottleMeaning::PerEngine`]) or the position that
+//!   gives the throttle's thrust demand ([`super::thrust_demand`]: the same installed thrust
+//!   the turbofan is set to give at that throttle and flight condition), so that the hold's
+//!   reference and the schedule ask for about the same thrust when a transition ends.
 //! * The turbofan's lever takes the part of the hold the ramjet cannot: with the ramjet at
 //!   its lean limit and the thrust above F_ref (the turbofan's share of the air giving more
-//!   thrust than the leanest ramjet would of it), the lever is drawn below the lever of the
-//!   throttle's demand by the same integral law, `d(lever)/dt = k_l (F_ref - F_ins) / |F_ref|`
+//!   thrust than the leanest ramjet would of it), the lever is drawn below the throttle's lever
+//!   ([`super::engine::engine_settings`]) by the same integral law, `d(lever)/dt = k_l (F_ref - F_ins) / |F_ref|`
 //!   (k_l = [`LEVER_HOLD_GAIN`], slower than the ramjet's loop: the spools take about a second
 //!   to follow), and rises back with the error while below it; after the transition it
-//!   returns to the demand's lever at [`LEVER_RETURN_RATE`], never above it.
+//!   returns to the throttle's lever at [`LEVER_RETURN_RATE`], never above it.
 //! * An unlit ramjet waits at the light-off equivalence ratio [`LIGHT_OFF_EQUIVALENCE`].
 //! * The controller tells the mode logic when the air valve must wait
 //!   ([`FuelController::valve_wait`]): thrust short of the reference by more than
@@ -98,8 +98,8 @@ impl FuelController {
         self.valve_wait
     }
 
-    /// The turbofan's lever for the lever of the throttle's demand, `demanded`: the hold's
-    /// lever, never above it.
+    /// The turbofan's lever for the throttle's lever `demanded`
+    /// ([`super::engine::engine_settings`]): the hold's lever, never above it.
     pub fn turbofan_throttle(&self, demanded: f64) -> f64 {
         self.turbofan_lever
             .map_or(demanded, |lever| lever.min(demanded))
@@ -116,8 +116,8 @@ impl FuelController {
     /// is capped there first, so that the integral does not wind up against it.
     /// `ramjet_jet_faster`: the ramjet's fully expanded jet is faster than the turbofan's (it
     /// makes more thrust of each kilogram of air). `setting`: the ramjet's fuel-schedule
-    /// position and the turbofan's lever of the throttle's demand
-    /// ([`super::engine::EngineSettings`]).
+    /// position and the turbofan's lever of the throttle
+    /// ([`super::engine::engine_settings`]).
     #[allow(clippy::too_many_arguments)]
     pub fn update(
         &mut self,

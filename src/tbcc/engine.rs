@@ -14,10 +14,11 @@
 //!    share x of the critical supply S whole. The inlet dumps an excess through its
 //!    bypass doors (beyond their capacity it runs subcritical) and runs supercritical
 //!    when more is asked than it supplies.
-//! 3. Turbofan ([`crate::turbofan`]): behind the inlet's recovery Pt2/Pt0, at the lever of
-//!    the throttle's thrust demand ([`super::thrust_demand`], read once per sub-step with the
-//!    ramjet's fuel-schedule position) and its reheat setting, through transitions too (the valve takes its share of the thrust
-//!    away, step 4), spool speeds integrated by the rotor dynamics
+//! 3. Turbofan ([`crate::turbofan`]): behind the inlet's recovery Pt2/Pt0, at its lever
+//!    ([`engine_settings`], read once per sub-step with the ramjet's fuel-schedule position:
+//!    the throttle itself, or with [`ThrottleMeaning::ThrustDemand`] the lever of the
+//!    throttle's thrust demand) and its reheat setting, through transitions too (the valve
+//!    takes its share of the thrust away, step 4), spool speeds integrated by the rotor dynamics
 //!    ([`crate::turbofan::transient`], explicit Euler: the flow balanced at a sub-step's
 //!    starting speeds gives its outputs and the accelerations); when that cannot be solved, the
 //!    steady balance with continuation re-trims the spools. Afterburner light-off waits
@@ -53,6 +54,7 @@ use super::controller::FuelController;
 use super::inlet_memo::InletMemo;
 use super::mode::{Mode, ModeCommand, ModeEvent, ModeEvents, ModeInputs, ModeLogic, ModeSchedule};
 use super::plant::Plant;
+use super::thrust_demand::ThrottleMeaning;
 use super::{trim, TbccError};
 use crate::error::RangeError;
 use crate::flight::FlightState;
@@ -175,7 +177,7 @@ pub struct EngineInputs {
 
 /// What each engine is set to: the turbofan's power lever (idle 0 to maximum dry 1) and the
 /// ramjet's fuel-schedule position (equivalence ratio `phi_lean + s (phi_rich - phi_lean)`),
-/// read from the throttle's thrust demand ([`super::thrust_demand`]).
+/// read from the throttle in the plant's meaning ([`engine_settings`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct EngineSettings {
     pub turbofan: f64,
@@ -358,20 +360,25 @@ pub struct EngineState {
     inlet_memo: InletMemo,
 }
 
-/// The engines' settings for the throttle of `inputs` ([`super::thrust_demand`]).
-fn settings_of(
+/// The engines' settings for the throttle of `inputs` in the plant's meaning: the throttle
+/// itself for both ([`ThrottleMeaning::PerEngine`]) or the settings of its thrust demand
+/// ([`super::thrust_demand`]).
+pub fn engine_settings(
     plant: &Plant,
     inputs: &EngineInputs,
     flight: &FlightState,
     schedule: &ModeSchedule,
 ) -> EngineSettings {
-    plant.thrust_demand.settings(
-        plant,
-        flight,
-        inputs.throttle,
-        inputs.afterburner,
-        schedule.ramjet_ignition_mach,
-    )
+    match plant.throttle_meaning {
+        ThrottleMeaning::PerEngine => EngineSettings::uniform(inputs.throttle),
+        ThrottleMeaning::ThrustDemand => plant.thrust_demand.settings(
+            plant,
+            flight,
+            inputs.throttle,
+            inputs.afterburner,
+            schedule.ramjet_ignition_mach,
+        ),
+    }
 }
 
 /// The turbofan's flight condition: the free stream's Mach number, altitude and day.
@@ -667,7 +674,7 @@ impl EngineState {
         schedule: &ModeSchedule,
     ) -> Result<StepNotes, TbccError> {
         let flight = FlightState::new(inputs.mach, inputs.altitude, inputs.delta_isa)?;
-        let settings = settings_of(plant, inputs, &flight, schedule);
+        let settings = engine_settings(plant, inputs, &flight, schedule);
         self.trim_at(plant, inputs, &flight, settings, schedule)
     }
 
@@ -777,7 +784,7 @@ impl EngineState {
         schedule: &ModeSchedule,
         dt: f64,
     ) -> Result<StepNotes, TbccError> {
-        let settings = settings_of(plant, inputs, flight, schedule);
+        let settings = engine_settings(plant, inputs, flight, schedule);
         self.advance_at(plant, inputs, flight, settings, schedule, dt)
     }
 

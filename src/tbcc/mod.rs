@@ -4,8 +4,9 @@
 //! * [`mode`]: the mode-transition sequence (turbofan, transition, ramjet and back).
 //! * [`plant`]: the sized hardware of one engine (turbofan, inlet, ramjet, nozzle).
 //! * [`controller`]: the ramjet fuel control that holds thrust through a transition.
-//! * [`thrust_demand`]: the throttle's one meaning, a demand for a fraction of the installed
-//!   thrust available, and the engine settings that give it.
+//! * [`thrust_demand`]: what the throttle means ([`ThrottleMeaning`]: each engine's own
+//!   setting, or a demand for a fraction of the installed thrust available and the engine
+//!   settings that give it).
 //! * [`engine`]: the dynamic state and the flow balance of each sub-step.
 //! * [`trim`]: the settled mode sequence and fuel schedule the engine starts in.
 
@@ -17,8 +18,11 @@ pub mod plant;
 pub mod thrust_demand;
 pub mod trim;
 
-pub use engine::{EngineInputs, EngineOutputs, EngineSettings, EngineState, StepNotes};
+pub use engine::{
+    engine_settings, EngineInputs, EngineOutputs, EngineSettings, EngineState, StepNotes,
+};
 pub use plant::{Plant, PlantParameters};
+pub use thrust_demand::ThrottleMeaning;
 
 use crate::atmosphere::AtmosphereError;
 use crate::flight::FlightError;

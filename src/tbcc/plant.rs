@@ -21,7 +21,7 @@ use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex, OnceLock};
 
 use super::engine::turbofan_flight;
-use super::thrust_demand::ThrustDemand;
+use super::thrust_demand::{ThrottleMeaning, ThrustDemand};
 use super::TbccError;
 use crate::flight::FlightState;
 use crate::gas::{Chemistry, GasModel};
@@ -62,6 +62,8 @@ pub struct PlantParameters {
     /// Chemistry of every burner (turbofan, afterburner, ramjet); replaces the
     /// definition's.
     pub chemistry: Chemistry,
+    /// What the throttle means.
+    pub throttle_meaning: ThrottleMeaning,
 }
 
 /// The engine definition the FMU and the tools use unless told otherwise: the TBCC's
@@ -84,6 +86,7 @@ impl PlantParameters {
             scale: 1.0,
             inlet_design_mach: InletParameters::default().design_mach,
             chemistry: Chemistry::Frozen,
+            throttle_meaning: ThrottleMeaning::PerEngine,
         }
     }
 }
@@ -99,7 +102,10 @@ pub struct Plant {
     pub design_solver: OffDesignSolver,
     /// Design spool speeds N1, N2, rpm (100 %).
     pub design_speeds: SpoolPair<f64>,
-    /// The throttle's thrust tables, trimmed lazily and shared with the plant.
+    /// What the throttle means.
+    pub throttle_meaning: ThrottleMeaning,
+    /// The throttle's thrust tables with [`ThrottleMeaning::ThrustDemand`], trimmed lazily
+    /// and shared with the plant.
     pub thrust_demand: ThrustDemand,
 }
 
@@ -107,7 +113,8 @@ impl Plant {
     /// The plant of `parameters`, built on first use and shared afterwards (building
     /// designs the turbofan and solves the sizing point: milliseconds, not microseconds).
     pub fn shared(parameters: &PlantParameters) -> Result<Arc<Plant>, TbccError> {
-        type Cache = Mutex<HashMap<(PathBuf, String, u64, u64, Chemistry), Arc<Plant>>>;
+        type Key = (PathBuf, String, u64, u64, Chemistry, ThrottleMeaning);
+        type Cache = Mutex<HashMap<Key, Arc<Plant>>>;
         static CACHE: OnceLock<Cache> = OnceLock::new();
         let key = (
             parameters.resources.clone(),
@@ -115,6 +122,7 @@ impl Plant {
             parameters.scale.to_bits(),
             parameters.inlet_design_mach.to_bits(),
             parameters.chemistry,
+            parameters.throttle_meaning,
         );
         let cache = CACHE.get_or_init(Cache::default);
         if let Some(plant) = cache.lock().unwrap_or_else(|e| e.into_inner()).get(&key) {
@@ -183,6 +191,7 @@ impl Plant {
             base_correlation: BasePressureCorrelation::default(),
             design_solver,
             design_speeds,
+            throttle_meaning: parameters.throttle_meaning,
             thrust_demand: ThrustDemand::default(),
         })
     }

@@ -1,5 +1,7 @@
-//! One meaning of `control.throttle` in every mode (issue 14 item 4): a demand for a fraction
-//! of the installed thrust available at the flight condition, the same for both engines,
+//! One meaning of `control.throttle` in every mode (issue 14 item 4), selected by
+//! [`ThrottleMeaning::ThrustDemand`] (experimental; the default is
+//! [`ThrottleMeaning::PerEngine`], each engine's own setting): a demand for a fraction of the
+//! installed thrust available at the flight condition, the same for both engines,
 //!
 //! ```text
 //! F_dem = F_min + throttle (F_max - F_min)
@@ -84,6 +86,17 @@ const REFERENCE_PRESSURE: f64 = 101_325.0;
 /// The lowest ramjet.ignitionMach an instance may have (the FMU's range): the ramjet's
 /// nodes are trimmed with it, so that they serve every instance.
 const LOWEST_IGNITION_MACH: f64 = 1.2;
+
+/// What `control.throttle` means (the FMU's `control.throttleMeaning`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum ThrottleMeaning {
+    /// Each engine's own setting: the turbofan's lever (idle 0 to maximum dry 1) and the
+    /// ramjet's fuel-schedule position (lean 0 to rich limit 1); no table is built.
+    #[default]
+    PerEngine,
+    /// The demand of this module (experimental: docs/tbcc.md, Throttle).
+    ThrustDemand,
+}
 
 /// Which engine a curve is of.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]

@@ -20,7 +20,9 @@ use tbcc::flight::FlightState;
 use tbcc::gas::Chemistry;
 use tbcc::resources;
 use tbcc::tbcc::mode::{ModeCommand, ModeSchedule};
-use tbcc::tbcc::{EngineInputs, EngineState, Plant, PlantParameters, StepNotes, TbccError};
+use tbcc::tbcc::{
+    EngineInputs, EngineState, Plant, PlantParameters, StepNotes, TbccError, ThrottleMeaning,
+};
 
 fmi_export::variable_table! {
     /// The TbccEngine variables; the value reference is the position.
@@ -35,7 +37,7 @@ fmi_export::variable_table! {
         FreestreamV => Variable::real("freestream.V", "Flight speed (station 0)").output().unit("m/s").depends_on([Var::FlightMach, Var::FlightAltitude, Var::FlightDeltaIsa]),
         FreestreamTt => Variable::real("freestream.Tt", "Free-stream total temperature, thermally perfect air (station 0)").output().unit("K").depends_on([Var::FlightMach, Var::FlightAltitude, Var::FlightDeltaIsa]),
         FreestreamPt => Variable::real("freestream.Pt", "Free-stream total pressure, thermally perfect air (station 0)").output().unit("Pa").display_unit("kPa").depends_on([Var::FlightMach, Var::FlightAltitude, Var::FlightDeltaIsa]),
-        ControlThrottle => Variable::real("control.throttle", "Installed-thrust demand, one meaning in every mode: up to 0.9 the same thrust of both engines, F_min + (throttle/0.9) (F_common - F_min), F_min the least an engine that can run at the flight condition gives (turbofan idle with the reheat of control.afterburner, ramjet lean limit), F_common the most both give (the smaller of the turbofan at full lever and the ramjet at its rich limit); from 0.9 to 1 each engine goes on to its own maximum (1: turbofan full lever, ramjet rich limit); each engine set feed-forward from its tabulated steady thrust, at the end of its range where it cannot give the demand; through a transition the installed thrust at its start is held instead (docs/tbcc.md, Throttle)").input(1.0).range(0.0, 1.0).unit("1"),
+        ControlThrottle => Variable::real("control.throttle", "Power demand, in the meaning of control.throttleMeaning; with its default 0: turbofan idle (0) to maximum dry (1); ramjet lean to rich limit in ramjet mode; through a transition the installed thrust at its start is held instead (the turbofan throttled below this setting while the ramjet is at its lean limit)").input(1.0).range(0.0, 1.0).unit("1"),
         ControlAfterburner => Variable::real("control.afterburner", "Afterburner demand: off (0), lowest (just above 0) to highest reheat temperature (1)").input(0.0).range(0.0, 1.0).unit("1"),
         ControlMode => Variable::integer("control.mode", "Mode command: 0 automatic (transition at transition.Mach), 1 turbofan only, 2 ramjet only").input(0).range(0.0, 2.0),
         TransitionMach => Variable::real("transition.Mach", "Flight Mach number at which the automatic turbofan-to-ramjet transition starts (Wang et al. 2011: 2.0 to 3.5); where the ramjet cannot yet carry the installed thrust the air valve waits, both engines running, until it can or Tt2 reaches limits.Tt2Max").parameter(2.5).range(2.0, 3.5).unit("1"),
@@ -84,6 +86,7 @@ fmi_export::variable_table! {
         TransitionFraction => Variable::real("transition.fraction", "Progress of the transition: air-valve position from the turbofan (0) to the ramjet (1) side").output().range(0.0, 1.0).unit("1"),
         LimitsOverTemperature => Variable::boolean("limits.overTemperature", "The running turbofan's fan-face temperature is above limits.Tt2Max or its Tt4 above the definition's limit").output(),
         GasChemistry => Variable::integer("gas.chemistry", "Chemistry of the turbofan's burner and afterburner, the ramjet combustor and the nozzles: 0 frozen complete-combustion products (fast), 1 chemical equilibrium (NASA CEA method, tabulated; built on first use, about 1 s): equilibrium burner exits, nozzles expanding with shifting equilibrium (docs/gas.md 9.7)").parameter(0).range(0.0, 1.0),
+        ControlThrottleMeaning => Variable::integer("control.throttleMeaning", "Meaning of control.throttle: 0 per engine (default): the turbofan's power lever, idle to maximum dry, in turbofan mode and the ramjet's equivalence-ratio schedule, lean to rich limit, in ramjet mode; 1 thrust demand (experimental): F_min + throttle (F_max - F_min) of the installed thrust available at the flight condition in every mode, each engine set feed-forward from its tabulated steady thrust (trimmed on first use, about 0.25 s at a new flight condition); not the default: it steps the installed thrust by up to 1.2 % on part-throttle 0.1 Mach/s climbs, and 3 of the 17 transitions that hold it with the per-engine meaning lose it (after-drops of 11.6 and 12.9 % among them; docs/tbcc.md, Throttle)").parameter(0).range(0.0, 1.0),
     }
 }
 
@@ -151,6 +154,16 @@ impl TbccEngine {
                 other => {
                     return Err(ModelError::error(format!(
                         "gas.chemistry = {other} is not allowed: 0 frozen or 1 equilibrium"
+                    )))
+                }
+            },
+            throttle_meaning: match values.integer(Var::ControlThrottleMeaning) {
+                0 => ThrottleMeaning::PerEngine,
+                1 => ThrottleMeaning::ThrustDemand,
+                other => {
+                    return Err(ModelError::error(format!(
+                        "control.throttleMeaning = {other} is not allowed: 0 per engine or 1 \
+                         thrust demand"
                     )))
                 }
             },

@@ -614,3 +614,34 @@ fn engine_definition_is_confined_to_the_resources_engines_folder() {
     assert_eq!(i.setup_experiment(0.0, None), OK);
     assert_eq!(i.enter_initialization_mode(), OK, "{}", i.last_message());
 }
+
+#[test]
+fn throttle_meaning_out_of_range_is_refused_and_both_meanings_initialize() {
+    let meaning = [vr("control.throttleMeaning")];
+    let i = engine().instantiate("meaning", true).unwrap();
+    for value in [-1, 2] {
+        assert_eq!(i.set_integer(&meaning, &[value]), ERROR, "{value} accepted");
+        let message = i.last_message();
+        assert!(
+            message.contains(&format!(
+                "control.throttleMeaning = {value} is outside its valid range [0, 1]"
+            )),
+            "{message}"
+        );
+    }
+    // The refused values left the default.
+    assert_eq!(i.setup_experiment(0.0, None), OK);
+    assert_eq!(i.enter_initialization_mode(), OK, "{}", i.last_message());
+    assert_eq!(i.get_integer(&meaning).unwrap(), vec![0]);
+    for value in [0, 1] {
+        let i = engine().instantiate("meaning", true).unwrap();
+        assert_eq!(i.set_integer(&meaning, &[value]), OK);
+        assert_eq!(i.set_real(&[vr("control.throttle")], &[0.7]), OK);
+        assert_eq!(i.setup_experiment(0.0, None), OK);
+        assert_eq!(i.enter_initialization_mode(), OK, "{}", i.last_message());
+        assert_eq!(i.exit_initialization_mode(), OK, "{}", i.last_message());
+        assert_eq!(i.get_integer(&meaning).unwrap(), vec![value]);
+        assert_eq!(i.do_step(0.0, 0.1), OK, "{}", i.last_message());
+        assert!(i.get_real(&[vr("thrust.installed")]).unwrap()[0].is_finite());
+    }
+}
