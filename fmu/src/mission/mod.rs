@@ -170,10 +170,10 @@ pub fn simulate_system(
     mut done: impl FnMut(&[f64]) -> bool,
     mut progress: impl FnMut(f64, &Record),
 ) -> Result<Run, String> {
+    let unpacked = RunDirectory::new(ssp_dir)?;
     let mut fmus = Vec::new();
     for c in &system.components {
-        let dir = ssp_dir.join("unpacked").join(&c.name);
-        let _ = std::fs::remove_dir_all(&dir);
+        let dir = unpacked.path.join(&c.name);
         fmi_importer::unpack(&ssp_dir.join(&c.source), &dir).map_err(|e| e.to_string())?;
         fmus.push(Fmu::load(&dir).map_err(|e| format!("{}: {e}", c.name))?);
     }
@@ -312,7 +312,35 @@ pub fn simulate_system(
     }
     let wall_time = clock.elapsed();
     drop(instances);
+    drop(fmus);
+    drop(unpacked);
     Ok(Run { record, wall_time })
+}
+
+/// The folder one run unpacks its FMUs into, `unpacked/<process>-<run>` under the SSP folder,
+/// removed when the run ends: runs on several threads or processes at once (the mission
+/// bench's throughput, the studies' workers) must not unpack over each other's loaded binaries.
+struct RunDirectory {
+    path: PathBuf,
+}
+
+impl RunDirectory {
+    fn new(ssp_dir: &Path) -> Result<Self, String> {
+        static RUNS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+        let run = RUNS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        let path = ssp_dir
+            .join("unpacked")
+            .join(format!("{}-{run}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&path);
+        std::fs::create_dir_all(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+        Ok(Self { path })
+    }
+}
+
+impl Drop for RunDirectory {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.path);
+    }
 }
 
 /// The SSP system of the default mission, in the repository and packed.
