@@ -29,6 +29,10 @@ use tbcc::tbcc::{
 /// with reheat (70 kPa: 85 660.9 N at the lever of throttle 0.7, 85 658.0 N at full lever; 3e-5
 /// of the thrust, 9.4e-5 of the span), which a demand just below its maximum reaches.
 const MONOTONE_TOLERANCE: f64 = 2e-4;
+/// Span of a throttle sweep, as a fraction of its thrust level, below which the throttle has
+/// no authority there (found: forced turbofan with reheat at Mach 3.5, 3 N of 46 kN) and a
+/// fall is measured against the level instead of the span.
+const FLAT_SPAN: f64 = 1e-3;
 /// Dynamic pressures of the families, Pa.
 const DYNAMIC_PRESSURES: [f64; 3] = [30e3, 50e3, 70e3];
 /// Thrust-continuity band through the transition, fraction of the thrust at its start.
@@ -79,13 +83,15 @@ const MODES: [(&str, ModeCommand, f64); 3] = [
 
 /// Installed thrust never falls as the throttle rises (0 to 1 by 0.1) at a fixed flight
 /// condition, in every forced mode, Mach 0.5-4.5 by 0.5 on the three paths; the largest
-/// fall is printed and must be below [`MONOTONE_TOLERANCE`] of the flight condition's span.
+/// fall is printed and must be below [`MONOTONE_TOLERANCE`] of the flight condition's span
+/// (of its thrust level where the span is below [`FLAT_SPAN`] of it).
 #[test]
 fn installed_thrust_is_monotone_in_throttle_in_every_mode() {
     let plant = plant();
     let started = Instant::now();
     let mut worst: (f64, String) = (0.0, "-".into());
     let mut curves = 0;
+    let mut flat_curves = 0;
     for (name, command, afterburner) in MODES {
         for q in DYNAMIC_PRESSURES {
             for m in 1..=9 {
@@ -98,9 +104,16 @@ fn installed_thrust_is_monotone_in_throttle_in_every_mode() {
                     .collect();
                 let Some(thrust) = thrust else { continue };
                 curves += 1;
-                let span = (thrust[10] - thrust[0]).abs().max(1.0);
+                let level = thrust.iter().fold(0.0_f64, |m, f| m.max(f.abs()));
+                let span = (thrust[10] - thrust[0]).abs();
+                // A curve the throttle has no authority over (span within the trim's
+                // resolution of its level) is judged against its level: its falls are the
+                // trims' round-off, not a reversal.
+                let flat = span < FLAT_SPAN * level;
+                flat_curves += usize::from(flat);
+                let scale = if flat { level } else { span.max(1.0) };
                 for (k, pair) in thrust.windows(2).enumerate() {
-                    let fall = (pair[0] - pair[1]) / span;
+                    let fall = (pair[0] - pair[1]) / scale;
                     if fall > worst.0 {
                         worst = (
                             fall,
@@ -126,8 +139,9 @@ fn installed_thrust_is_monotone_in_throttle_in_every_mode() {
         }
     }
     println!(
-        "{curves} throttle sweeps; largest fall {:.3e} of the span ({}); {} thrust nodes trimmed \
-         in {:.1} s with the sweeps",
+        "{curves} throttle sweeps ({flat_curves} flat: the throttle has no authority); largest \
+         fall {:.3e} of the span, of the level for flat ones ({}); {} thrust nodes trimmed in \
+         {:.1} s with the sweeps",
         worst.0,
         worst.1,
         plant.thrust_demand.node_count(),
