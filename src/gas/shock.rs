@@ -216,7 +216,23 @@ struct JumpEquation<'a> {
     m: f64,
 }
 
-impl JumpEquation<'_> {
+impl<'a> JumpEquation<'a> {
+    /// The equation at the upstream static state T1, p1, rho1 and normal velocity u1.
+    fn new(gas: &'a Gas, t1: f64, p1: f64, rho1: f64, u1: f64) -> Self {
+        let (h1, cp1, _) = gas.enthalpy_and_derivatives_unchecked(t1);
+        let u2 = u1 * u1;
+        JumpEquation {
+            gas,
+            t1,
+            p1,
+            rho1,
+            h1,
+            cp1,
+            u2,
+            m: rho1 * u2,
+        }
+    }
+
     /// G, dG/deps at fixed u1, and dG/dm at fixed eps (m = rho1 u1^2).
     fn residual(&self, eps: f64) -> (f64, f64, f64) {
         let (t1, p1, rho1, m) = (self.t1, self.p1, self.rho1, self.m);
@@ -254,22 +270,12 @@ fn thermally_perfect_density_ratio(
     u1: f64,
 ) -> GasResult<(f64, f64)> {
     let r = gas.gas_constant();
-    let (h1, cp1, _) = gas.enthalpy_and_derivatives_unchecked(t1);
-    let gamma1 = cp1 / (cp1 - r);
-    let u2 = u1 * u1;
+    let equation = JumpEquation::new(gas, t1, p1, rho1, u1);
+    let gamma1 = equation.cp1 / (equation.cp1 - r);
+    let u2 = equation.u2;
     if u2 <= gamma1 * r * t1 {
         return Ok((1.0, 0.0));
     }
-    let equation = JumpEquation {
-        gas,
-        t1,
-        p1,
-        rho1,
-        h1,
-        cp1,
-        u2,
-        m: rho1 * u2,
-    };
     // Calorically perfect estimate with gamma at T1.
     let normal_mach2 = u2 / (gamma1 * r * t1);
     let guess = ((gamma1 - 1.0) * normal_mach2 + 2.0) / ((gamma1 + 1.0) * normal_mach2);
@@ -448,6 +454,23 @@ mod tests {
         }
     }
 
+    /// The density ratio iterated to [`newton_increasing`]'s full tolerance from `guess`.
+    fn fully_converged_density_ratio(
+        gas: &Gas,
+        t1: f64,
+        p1: f64,
+        rho1: f64,
+        u1: f64,
+        guess: f64,
+    ) -> GasResult<f64> {
+        let equation = JumpEquation::new(gas, t1, p1, rho1, u1);
+        let residual = |eps| {
+            let (value, derivative, _) = equation.residual(eps);
+            (value, derivative)
+        };
+        newton_increasing("density ratio", residual, p1 / equation.m, 1.0, guess)
+    }
+
     /// The density ratio ended after a Newton step below [`DENSITY_RATIO_NEWTON_EXIT`]
     /// agrees with the fully converged root to 1e-12 relative over 200-2000 K and normal
     /// Mach numbers 1.01-10 (the bound of the constant's notes).
@@ -463,33 +486,31 @@ mod tests {
                 let Ok((eps, _)) = thermally_perfect_density_ratio(&gas, t1, p1, rho1, u1) else {
                     continue;
                 };
-                let m = rho1 * u1 * u1;
-                let (h1, cp1, _) = gas.enthalpy_and_derivatives_unchecked(t1);
-                let equation = JumpEquation {
-                    gas: &gas,
-                    t1,
-                    p1,
-                    rho1,
-                    h1,
-                    cp1,
-                    u2: u1 * u1,
-                    m,
-                };
-                let full = newton_increasing(
-                    "density ratio",
-                    |eps| {
-                        let (value, derivative, _) = equation.residual(eps);
-                        (value, derivative)
-                    },
-                    p1 / m,
-                    1.0,
-                    eps,
-                )
-                .unwrap();
+                let full = fully_converged_density_ratio(&gas, t1, p1, rho1, u1, eps).unwrap();
                 worst = worst.max((eps / full - 1.0).abs());
             }
         }
         assert!(worst <= 1e-12, "worst relative difference {worst:e}");
+    }
+
+    /// The weak shock (normal Mach 1 + 1.14e-5) that stood in the mixed-flow engine's
+    /// nozzle at flight Mach 0.55 (dry, throttle 0.6, 50 kPa, 0.1 Mach/s): G's round-off is
+    /// about f' times 3e-13 in eps there, so Newton's steps bounced across the root at that
+    /// size for 100 iterations without the bisection of slow steps; iterated to the full
+    /// tolerance, not only to the exit, the root is found.
+    #[test]
+    fn weak_nozzle_shock_density_ratio_converges_to_full_tolerance() {
+        let gas = crate::gas::GasModel::thermally_perfect_jet_a()
+            .gas(0.004789620201067149)
+            .unwrap();
+        let (t1, p1, u1) = (431.17330090578, 96988.47230585107, 414.69975878216786);
+        let rho1 = p1 / (gas.gas_constant() * t1);
+        let eps = fully_converged_density_ratio(&gas, t1, p1, rho1, u1, 0.99998).unwrap();
+        let (with_exit, _) = thermally_perfect_density_ratio(&gas, t1, p1, rho1, u1).unwrap();
+        assert!(
+            (eps / with_exit - 1.0).abs() < 1e-12,
+            "{eps} vs {with_exit}"
+        );
     }
 
     #[test]

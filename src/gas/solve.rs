@@ -19,8 +19,8 @@ const MAX_BRACKET_ITERATIONS: usize = 200;
 /// Root of an increasing function on `[lo, hi]`, given `f(lo) <= 0 <= f(hi)`.
 ///
 /// `f` returns the value and the derivative. Newton steps that leave the current
-/// bracket (or have a non-positive derivative) are replaced by bisection, so the
-/// iteration cannot diverge. Converges when the step is below
+/// bracket, have a non-positive derivative or are not under half the step before the last
+/// are replaced by bisection, so the iteration cannot diverge or cycle. Converges when the step is below
 /// [`RELATIVE_TOLERANCE`] times the root.
 pub(crate) fn newton_increasing(
     quantity: &'static str,
@@ -93,6 +93,10 @@ fn bracketed_newton(
         0.5 * (lo + hi)
     };
     let mut residual = f64::NAN;
+    // The last two steps; a Newton step not under half the one before the last is no
+    // progress (rtsafe's rule): where round-off in f is larger than f' times the tolerance,
+    // Newton's steps bounce across the root at that size and only bisection ends.
+    let (mut last_step, mut step_before) = (hi - lo, hi - lo);
     for _ in 0..MAX_NEWTON_ITERATIONS {
         let (value, slope) = f(x)?;
         residual = value;
@@ -105,9 +109,11 @@ fn bracketed_newton(
             hi = x;
         }
         let newton = x - value / slope;
-        let is_newton = slope > 0.0 && newton > lo && newton < hi;
+        let is_newton =
+            slope > 0.0 && newton > lo && newton < hi && (newton - x).abs() < 0.5 * step_before;
         let next = if is_newton { newton } else { 0.5 * (lo + hi) };
         let step = (next - x).abs();
+        (step_before, last_step) = (last_step, step);
         x = next;
         let tolerance = if is_newton {
             newton_exit.max(RELATIVE_TOLERANCE)
