@@ -5,7 +5,8 @@
 //! memory of 1 and 1000 instances (per instance). Each timing is the median of repeated runs with the spread
 //! (min to max of the runs). Build the FMUs first: `cargo run --release -p fmu -- --no-run`.
 //!
-//! `cargo bench --bench fmu_api`
+//! `cargo bench --bench fmu_api`; words after `--` select the fmi2DoStep scenarios whose
+//! label holds one of them and leave out the rest (the instance, state and memory figures).
 
 use fmi_importer::{FmuState, Instance, OK, WARNING};
 use std::time::Instant;
@@ -56,6 +57,12 @@ fn apply(instance: &Instance, inputs: &[(&str, f64)]) {
 }
 
 fn main() {
+    // The words after `--` (cargo passes `--bench` itself).
+    let filters: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|word| !word.starts_with('-'))
+        .collect();
+    let selected = |label: &str| filters.is_empty() || filters.iter().any(|f| label.contains(f));
     let fmu = fmi_importer::packed::load("TbccEngine");
     let path = fmi_importer::packed::fmu_dir().join("TbccEngine.fmu");
     let size = std::fs::metadata(&path).map(|m| m.len()).unwrap_or(0);
@@ -118,6 +125,9 @@ fn main() {
     for &(chemistry_value, chemistry_name) in chemistries {
         for (label, inputs, after_initialization, settle) in scenarios {
             let label = format!("{label}, {chemistry_name}");
+            if !selected(&label) {
+                continue;
+            }
             let instance = fmu.instantiate("bench", false).expect("instantiate");
             apply(&instance, inputs);
             if let Some(vr) = chemistry {
@@ -157,6 +167,9 @@ fn main() {
         }
     }
 
+    if !filters.is_empty() {
+        return;
+    }
     measure("fmi2Instantiate + fmi2FreeInstance", 100, || {
         for _ in 0..100 {
             drop(fmu.instantiate("bench", false).expect("instantiate"));

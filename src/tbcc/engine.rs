@@ -59,9 +59,7 @@ use super::{trim, TbccError};
 use crate::error::RangeError;
 use crate::flight::FlightState;
 use crate::gas::FlowStation;
-use crate::inlet::drag::{
-    bleed_drag, spillage_drag, DEFAULT_BLEED_EXIT_ANGLE, DEFAULT_BYPASS_EXIT_ANGLE,
-};
+use crate::inlet::drag::{bleed_drag, DEFAULT_BLEED_EXIT_ANGLE, DEFAULT_BYPASS_EXIT_ANGLE};
 use crate::inlet::{EngineDemand, InletSolution};
 use crate::installation::{
     installed_performance, nozzle_base_drag, split_engine_flow, DuctAcceptance, FlowSplit,
@@ -481,19 +479,15 @@ impl TurbofanState {
             )
             .map_err(text)?;
         point.inlet_recovery = Some(inlet.total_pressure_recovery);
-        let stepped = match transient.take() {
-            Some(mut dynamics) => match dynamics.euler_step(engine, &point, dt) {
-                Ok(cycle) => Some((cycle, dynamics)),
-                Err(_) => {
-                    *transient = Some(dynamics);
-                    None
-                }
-            },
+        // Stepped in place: moving the dynamics out of their slot and back with the cycle
+        // state (8 kB) cost three large copies a sub-step (issue 17).
+        let stepped = match transient.as_mut() {
+            Some(dynamics) => dynamics.euler_step(engine, &point, dt).ok(),
             None => None,
         };
-        let (cycle, dynamics) = match stepped {
-            Some(solved) => solved,
-            None => {
+        let (cycle, dynamics) = match (stepped, transient) {
+            (Some(cycle), Some(dynamics)) => (cycle, &*dynamics),
+            (_, transient) => {
                 if let Some(failed) = &self.failed_trim {
                     if failed.repeated_at(&point) {
                         return Err(failed.error.clone());
@@ -509,10 +503,10 @@ impl TurbofanState {
                     return Err(error);
                 }
                 let mut dynamics = engine.transient(&self.steady).map_err(text)?;
-                (dynamics.state(engine, &point).map_err(text)?, dynamics)
+                let cycle = dynamics.state(engine, &point).map_err(text)?;
+                (cycle, &*transient.insert(dynamics))
             }
         };
-        let dynamics = transient.insert(dynamics);
         let (flow, speeds) =
             turbofan_flow(engine, &mut self.steady, &cycle, &point, dynamics).map_err(text)?;
         self.speeds = speeds;
@@ -797,7 +791,7 @@ impl EngineState {
         let mut notes = StepNotes::default();
         let previous_mode = self.logic.mode();
         let valve = self.mode_step(inputs, flight, schedule, dt, &mut notes);
-        let inlet = self.inlet_step(plant, flight, valve)?;
+        let (inlet, answered) = self.inlet_step(plant, flight, valve)?;
         let lever = EngineInputs {
             throttle: self.fuel.turbofan_throttle(settings.turbofan),
             ..*inputs
@@ -806,10 +800,14 @@ impl EngineState {
         let split = valve_split(&inlet, valve, turbofan.as_ref())?;
         let ramjet = self.ramjet_step(plant, flight, &split, &mut notes)?;
         let nozzle = nozzle_step(plant, flight, &split, ramjet.solution.as_ref())?;
+        let spillage = self
+            .inlet_memo
+            .spillage_drag(&plant.inlet, flight, answered, &inlet)?;
         let performance = installation_step(
             plant,
             flight,
             &inlet,
+            spillage,
             turbofan.as_ref(),
             &split,
             &nozzle,
@@ -891,32 +889,28 @@ impl EngineState {
     /// valve offers of the critical supply S, x S; the turbofan behind the closing valve
     /// asks (1 - x) of its demand D. Less than S in all: the bypass doors dump the excess
     /// (or the inlet goes subcritical); more: the inlet runs supercritical, as it does for
-    /// the turbofan alone.
+    /// the turbofan alone. With the solution, the question it answers (the key of its
+    /// spillage drag in the memo).
     fn inlet_step(
         &mut self,
         plant: &Plant,
         flight: &FlightState,
         valve: Valve,
-    ) -> Result<InletSolution, TbccError> {
+    ) -> Result<(InletSolution, EngineDemand), TbccError> {
         let demand = self.turbofan.corrected_demand();
+        let mut ask = |demand| -> Result<_, TbccError> {
+            Ok((self.inlet_memo.solve(&plant.inlet, flight, demand)?, demand))
+        };
         if !(valve.ramjet_lit && flight.mach > 1.0) {
-            return Ok(self.inlet_memo.solve(
-                &plant.inlet,
-                flight,
-                EngineDemand::CorrectedFlow(demand),
-            )?);
+            return ask(EngineDemand::CorrectedFlow(demand));
         }
-        let critical = self
-            .inlet_memo
-            .solve(&plant.inlet, flight, EngineDemand::Critical)?;
-        let supply = critical.engine_corrected_flow;
+        let critical = ask(EngineDemand::Critical)?;
+        let supply = critical.0.engine_corrected_flow;
         let asked = (1.0 - valve.position) * demand + valve.position * supply;
         if asked == supply {
             Ok(critical)
         } else {
-            Ok(self
-                .inlet_memo
-                .solve(&plant.inlet, flight, EngineDemand::CorrectedFlow(asked))?)
+            ask(EngineDemand::CorrectedFlow(asked))
         }
     }
 
@@ -1188,10 +1182,12 @@ fn turbofan_fuel(turbofan: Option<&TurbofanFlow>, split: &Split) -> f64 {
 
 /// Step 7, installation: spillage, bleed, bypass-door and base drags and the installed
 /// thrust F_N - D.
+#[allow(clippy::too_many_arguments)]
 fn installation_step(
     plant: &Plant,
     flight: &FlightState,
     inlet: &InletSolution,
+    spillage_drag: f64,
     turbofan: Option<&TurbofanFlow>,
     split: &Split,
     nozzle: &NozzleStep,
@@ -1207,7 +1203,7 @@ fn installation_step(
     Ok(installed_performance(
         net_thrust(flight, split, nozzle),
         InstallationDrags {
-            spillage: spillage_drag(&plant.inlet, inlet)?.drag,
+            spillage: spillage_drag,
             bleed: bleed_drag(inlet, DEFAULT_BLEED_EXIT_ANGLE)?,
             bypass: split.flow.bypass_drag(inlet, DEFAULT_BYPASS_EXIT_ANGLE)?,
             base: base.drag,
